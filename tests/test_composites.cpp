@@ -263,6 +263,19 @@ TEST_CASE("composites: polynomial EOS (KFRP, HB26T)", "[composites][eos]") {
   auto s = cards::kfrp_spec();
   cards::set(s, "T1_Pa", 0.0);
   CHECK(cards::build(s).coupling.eos().T1() == Approx(5.89499e9));
+  // Constant-Gamma expansion branch: B0 rho e instead of B0 rho0 e, and c^2
+  // still the isentropic derivative there.
+  auto g = cards::hb26t();
+  g.coupling.set_expansion(eos::expansion_gruneisen::gamma_constant);
+  const auto& ge = g.coupling.eos();
+  const double re = 0.5 * 980.0, ee = 3.0e6;
+  CHECK(ge.evaluate(re, ee).p == Approx(h.evaluate(re, 0.0).p + 3.864 * re * ee).epsilon(1e-12));
+  CHECK(h.evaluate(re, ee).p == Approx(h.evaluate(re, 0.0).p + 3.864 * 980.0 * ee).epsilon(1e-12));
+  const double d = re * 1e-6, pc = ge.evaluate(re, ee).p;
+  const double fd = (ge.evaluate(re + d, ee + pc / (re * re) * d).p - ge.evaluate(re - d, ee - pc / (re * re) * d).p) / (2 * d);
+  REQUIRE(fd > 0.0025 * ge.c0() * ge.c0());
+  CHECK(ge.evaluate(re, ee).c2 == Approx(fd).epsilon(1e-5));
+  CHECK(ge.evaluate(980.0 * 1.1, 1.0e5).p == h.evaluate(980.0 * 1.1, 1.0e5).p);  // compression untouched
 }
 
 TEST_CASE("composites: Anderson split is exact for a linear EOS and matches Eq. 4-8", "[composites][eos]") {

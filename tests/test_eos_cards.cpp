@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <type_traits>
+#include <utility>
 
 #include "hvi/core/units.hpp"
 #include "hvi/eos/mie_gruneisen.hpp"
@@ -90,6 +91,39 @@ TEST_CASE("Mie-Gruneisen: c^2 equals the isentropic derivative dp/drho|s", "[eos
       CHECK(e.evaluate(rho, en).c2 == Approx((pp - pm) / (2 * d)).epsilon(1e-5));
     }
   }
+}
+
+TEST_CASE("Mie-Gruneisen: constant-Gamma expansion branch keeps hot expanded debris' sound speed bounded", "[eos]") {
+  auto gas = al(0.0, 0.48);
+  gas.set_expansion(eos::expansion_gruneisen::gamma_constant);
+  const auto autodyn = al(0.0, 0.48);
+  // Value: p = rho0 c0^2 mu + Gamma0 rho e below rho0.
+  const double rho = 0.05 * 2703.0, en = 8.0e6, mu = rho / 2703.0 - 1.0;
+  CHECK(gas.evaluate(rho, en).p == Approx(2703.0 * 5240.0 * 5240.0 * mu + 1.97 * rho * en).epsilon(1e-12));
+  // c^2 is the isentropic derivative on this branch too (states where it is
+  // above the documented floor; strongly expanded cold states are in tension
+  // with a negative isentropic derivative and take the floor on either branch).
+  for (auto [f, e2] : {std::pair{0.95, 2.0e6}, std::pair{0.8, 5.0e6}, std::pair{0.5, 8.0e6}}) {
+    const double r = f * 2703.0, d = r * 1e-6;
+    const double pc = gas.evaluate(r, e2).p;
+    const double pp = gas.evaluate(r + d, e2 + pc / (r * r) * d).p;
+    const double pm = gas.evaluate(r - d, e2 - pc / (r * r) * d).p;
+    INFO("rho = " << r << ", e = " << e2);
+    REQUIRE((pp - pm) / (2 * d) > 0.0025 * 5240.0 * 5240.0);
+    CHECK(gas.evaluate(r, e2).c2 == Approx((pp - pm) / (2 * d)).epsilon(1e-5));
+  }
+  // Hot, strongly expanded debris (1% of rho0, 20 MJ/kg): Autodyn's
+  // Gamma*rho = const gives it several GPa and a sound speed of ~100 km/s
+  // (the runaway), the constant-Gamma branch leaves it in tension (it spalls
+  // and carries no pressure) with c^2 <= c0^2 + Gamma0 (1 + Gamma0) e.
+  const double rv = 0.01 * 2703.0, ev = 2.0e7;
+  CHECK(autodyn.evaluate(rv, ev).p > 5.0e9);  // 7.3 GPa at 1% of the density
+  CHECK(std::sqrt(autodyn.evaluate(rv, ev).c2) > 5.0e4);
+  CHECK(gas.evaluate(rv, ev).p < 0.0);
+  CHECK(gas.evaluate(rv, ev).c2 <= 5240.0 * 5240.0 + 1.97 * 2.97 * ev);
+  // Both branches agree at and above rho0 (compression untouched).
+  for (double r : {2703.0, 2703.0 * 1.2}) CHECK(gas.evaluate(r, 1.0e6).p == autodyn.evaluate(r, 1.0e6).p);
+  CHECK(gas.evaluate(2703.0 * (1.0 - 1e-9), 1.0e6).p == Approx(autodyn.evaluate(2703.0, 1.0e6).p).epsilon(1e-6));
 }
 
 TEST_CASE("Mie-Gruneisen: invalid constants name the card and parameter", "[eos][validation]") {

@@ -26,6 +26,21 @@
 /// 1996, UCRL-MA-106439, where the pressure term is (gamma0 + a mu) E with E
 /// the energy per unit initial volume). The cards choose b per material.
 ///
+/// Expansion Grüneisen coefficient (decision, tested in test_eos_cards.cpp):
+/// with Gamma*rho constant the expansion branch behaves like a gas whose
+/// Gamma = Gamma0 rho0/rho grows without bound as rho -> 0. A hot, expanded
+/// debris particle (5-10% of rho0 with e of several MJ/kg, as in a Whipple
+/// shield's debris cloud) then has c^2 ~ c0^2 + p Gamma0 rho0/rho^2: with
+/// p = 1 GPa at 5% of rho0 for aluminium that is 550 km/s, and when such a
+/// particle is recompressed on the next layer its time step collapses (the
+/// thesis' chapter-12 runs aborted on Autodyn's minimum time step).
+/// `expansion_gruneisen::gamma_constant` keeps Gamma = Gamma0 for rho < rho0
+/// (Gamma*rho = Gamma0 rho -> 0, the ideal-gas-like limit in which
+/// c^2 <= c0^2 + Gamma0 (1 + Gamma0) e stays bounded by the energy). Both
+/// branches meet in value at rho0; dp/drho jumps by (Gamma0 - b) e there.
+/// The default stays Autodyn's so that the cards solve the thesis' equations;
+/// scenes with expanded hot debris (whipple_shield) select gamma_constant.
+///
 /// Compression limit: the linear Hugoniot diverges at eta = 1/s1. Beyond
 /// 0.98/s1 the reference curve is continued linearly with its slope there
 /// (stiff, finite, monotonic), and `compression_limit_exceeded()` lets
@@ -48,6 +63,7 @@ struct shock_constants {
   units::dimensionless s2 = 0.0 * units::one;  ///< quadratic coefficient S2 (Us = c0 + s1 up + s2 up^2/c0)
   units::dimensionless gamma0;     ///< Grüneisen coefficient at rho0
   units::dimensionless b = 0.0 * units::one;   ///< first-order volume correction of Gamma (Steinberg's a/b); 0 = Autodyn
+  expansion_gruneisen expansion = expansion_gruneisen::gamma_rho_constant;  ///< Gamma for rho < rho0
 };
 
 /// Mie–Grüneisen shock EOS in SI doubles. Construct with `from(card, constants)`
@@ -64,6 +80,7 @@ class mie_gruneisen {
     m.s2_ = require_in(owner, "s2", units::si(k.s2), -10.0, 10.0);
     m.g0_ = require_in(owner, "gruneisen", units::si(k.gamma0), 0.0, 10.0);
     m.b_ = require_in(owner, "gruneisen_b", units::si(k.b), 0.0, 10.0);
+    m.expansion_ = k.expansion;
     // The compression limit of the reference curve: (1/eta - s1)^2 >= 4 s2
     // and 1/eta > s1; take 98% of the smaller limiting eta.
     double eta_lim = 1.0;
@@ -85,6 +102,10 @@ class mie_gruneisen {
   real gamma0() const noexcept { return g0_; }
   /// First-order volume correction of Gamma.
   real b() const noexcept { return b_; }
+  /// Grüneisen coefficient on the expansion branch.
+  expansion_gruneisen expansion() const noexcept { return expansion_; }
+  /// Selects the expansion-branch Grüneisen coefficient (see the file comment).
+  void set_expansion(expansion_gruneisen x) noexcept { expansion_ = x; }
   /// Largest compression eta = 1 - rho0/rho for which the EOS is defined.
   real eta_max() const noexcept { return eta_max_; }
   /// True when rho exceeds the compression limit of the reference curve.
@@ -100,6 +121,7 @@ class mie_gruneisen {
     out.set("s2", s2_);
     out.set("gruneisen", g0_);
     out.set("gruneisen_b", b_);
+    out.set("expansion_gruneisen", expansion_ == expansion_gruneisen::gamma_constant ? "gamma_constant" : "gamma_rho_constant");
   }
 
   /// Shock speed for a particle velocity on the principal Hugoniot, Eq. (1).
@@ -156,9 +178,11 @@ class mie_gruneisen {
     const real eta = 1.0 - rho0_ / rho;
     const real deta_drho = rho0_ / (rho * rho);
     const reference H = hugoniot(eta);
-    const real G = g0_ * rho0_ + b_ * (rho - rho0_);  // Gamma * rho
+    const bool gas = rho < rho0_ && expansion_ == expansion_gruneisen::gamma_constant;
+    const real G = gas ? g0_ * rho : g0_ * rho0_ + b_ * (rho - rho0_);  // Gamma * rho
+    const real dG = gas ? g0_ : b_;                                      // d(Gamma rho)/drho
     const real p = H.p + G * (e - H.e);
-    const real dpdrho = H.dp * deta_drho + b_ * (e - H.e) - G * H.de * deta_drho;
+    const real dpdrho = H.dp * deta_drho + dG * (e - H.e) - G * H.de * deta_drho;
     const real dpde = G;
     real c2 = dpdrho + p / (rho * rho) * dpde;
     const real floor = 0.0025 * c0_ * c0_;
@@ -168,6 +192,7 @@ class mie_gruneisen {
 
  private:
   real rho0_ = 0, c0_ = 0, s1_ = 0, s2_ = 0, g0_ = 0, b_ = 0, eta_max_ = 0;
+  expansion_gruneisen expansion_ = expansion_gruneisen::gamma_rho_constant;
 };
 
 static_assert(EquationOfState<mie_gruneisen>);

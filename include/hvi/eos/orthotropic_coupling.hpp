@@ -74,6 +74,13 @@ class orthotropic_coupling {
   const orthotropic_elastic& elastic() const noexcept { return el_; }
   /// The equation of state.
   const Eos& eos() const noexcept { return eos_; }
+  /// Selects the EOS's expansion-branch Grüneisen coefficient (Mie–Grüneisen
+  /// EOS only; see mie_gruneisen.hpp). The elastic constants are unaffected.
+  template <class X>
+    requires requires(Eos& e, X x) { e.set_expansion(x); }
+  void set_expansion(X x) noexcept {
+    eos_.set_expansion(x);
+  }
   /// Stiffness C [Pa] in the material frame.
   const voigt::matrix& stiffness() const noexcept { return el_.stiffness(); }
   /// Effective bulk modulus K_eff of Eq. 4-7 [Pa].

@@ -11,6 +11,11 @@
 /// (Autodyn's convention), so that the curve is smooth at mu = 0. A1 is
 /// rho0 c0^2 (Eq. 3-10); c0() returns sqrt(A1/rho0).
 ///
+/// Expansion branch: with `expansion_gruneisen::gamma_constant` the energy
+/// term for mu < 0 is B0 rho e instead of B0 rho0 e (Gamma = B0 constant
+/// instead of Gamma*rho constant), for the reason given in mie_gruneisen.hpp;
+/// the default stays Autodyn's.
+///
 /// Sound speed: c^2 = dp/drho|_e + (p/rho^2) dp/de|_rho, floored at
 /// (0.05 c0)^2 as in mie_gruneisen.hpp (a strongly expanded, cold state
 /// keeps a finite time step).
@@ -78,6 +83,11 @@ class polynomial {
   /// Coefficient T2 [Pa].
   real T2() const noexcept { return T2_; }
 
+  /// Grüneisen coefficient on the expansion branch.
+  expansion_gruneisen expansion() const noexcept { return expansion_; }
+  /// Selects the expansion-branch Grüneisen coefficient (see the file comment).
+  void set_expansion(expansion_gruneisen x) noexcept { expansion_ = x; }
+
   /// Writes the coefficients in SI with unit-suffixed keys.
   template <class Out>
   void describe(Out& out) const {
@@ -90,6 +100,7 @@ class polynomial {
     out.set("B1", B1_);
     out.set("T1_Pa", T1_);
     out.set("T2_Pa", T2_);
+    out.set("expansion_gruneisen", expansion_ == expansion_gruneisen::gamma_constant ? "gamma_constant" : "gamma_rho_constant");
   }
 
   /// Pressure and squared sound speed at density rho and specific internal
@@ -101,6 +112,10 @@ class polynomial {
       p = A1_ * mu + A2_ * mu * mu + A3_ * mu * mu * mu + (B0_ + B1_ * mu) * rho0_ * e;
       dp_dmu = A1_ + 2.0 * A2_ * mu + 3.0 * A3_ * mu * mu + B1_ * rho0_ * e;
       dp_de = (B0_ + B1_ * mu) * rho0_;
+    } else if (expansion_ == expansion_gruneisen::gamma_constant) {
+      p = T1_ * mu + T2_ * mu * mu + B0_ * rho * e;
+      dp_dmu = T1_ + 2.0 * T2_ * mu + B0_ * rho0_ * e;  // d(B0 rho e)/dmu = B0 rho0 e
+      dp_de = B0_ * rho;
     } else {
       p = T1_ * mu + T2_ * mu * mu + B0_ * rho0_ * e;
       dp_dmu = T1_ + 2.0 * T2_ * mu;
@@ -114,6 +129,7 @@ class polynomial {
 
  private:
   real rho0_ = 0, A1_ = 0, A2_ = 0, A3_ = 0, B0_ = 0, B1_ = 0, T1_ = 0, T2_ = 0;
+  expansion_gruneisen expansion_ = expansion_gruneisen::gamma_rho_constant;
 };
 
 static_assert(EquationOfState<polynomial>);
