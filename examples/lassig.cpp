@@ -173,7 +173,7 @@ int run(const Target& target_mat, const options& o, const hvi::io::json_object& 
   j.set("rear_spall_mass_kg", m.spall).set("impactor_mass_kg", m_imp);
   j.set("capped_kinetic_energy_J", s.capped_kinetic_energy());
   j.set("frozen_particles", s.frozen_count()).set("frozen_mass_kg", s.frozen_mass());
-  j.set("frozen_kinetic_energy_J", s.frozen_kinetic_energy());
+  j.set("frozen_kinetic_energy_J", s.frozen_kinetic_energy()).set("frozen_internal_energy_J", s.frozen_internal_energy());
   long n = 0;
   s.for_each_body([&](const auto& b, std::size_t) { n += static_cast<long>(b.size()); });
   j.set("particles", n).set("steps", s.steps()).set("wall_s", wall);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "hvi/material/cards/cards.hpp"
+#include "hvi/material/cards/composites.hpp"
 #include "hvi/scene/shapes.hpp"
 #include "hvi/solver/solver.hpp"
 
@@ -147,6 +148,45 @@ TEST_CASE("checkpoint: a restarted run reproduces the uninterrupted one bit for 
   }());
   std::istringstream is2(at60);
   CHECK_THROWS_AS(other.load(is2), std::runtime_error);
+}
+
+TEST_CASE("checkpoint: material-point bodies (DM2) and frozen particles are restored bit for bit",
+          "[checkpoint][axisymmetric][composites]") {
+  using M = cards::metal_sg;
+  using T = std::remove_cvref_t<decltype(cards::dm2())>;
+  const double dx = 0.4e-3;
+  auto build = [&](real dt_min) {
+    body<2, M> p("projectile", cards::al1100_o());
+    body<2, T> t("target", cards::dm2());
+    scene::fill_sphere<geometry::axisymmetric>(p, vec<2>(-1.5e-3 - 0.5 * dx, 0), 1.5e-3, dx, vec<2>(6000.0, 0), dx);
+    scene::fill_plate<geometry::axisymmetric>(t, 0.0, 2.0e-3, 6e-3, dx, dx);
+    sph_options o;
+    o.dt_min = dt_min;
+    o.freeze_below_dt_min = true;
+    return solver<policies<geometry::axisymmetric>, M, T>(o, std::move(p), std::move(t));
+  };
+  auto state = [](const auto& s) {
+    std::ostringstream os;
+    s.save(os);
+    return os.str();
+  };
+  // A minimum time step just below the undisturbed one: the shocked
+  // particles at the contact freeze within the first steps.
+  const real dt0 = build(0.0).limit().dt;
+  auto a = build(0.6 * dt0);
+  for (int k = 0; k < 40; ++k) a.step();
+  const std::string at40 = state(a);
+  for (int k = 0; k < 40; ++k) a.step();
+  const std::string at80 = state(a);
+  REQUIRE(a.frozen_count() > 0);  // the file carries frozen particles
+  auto b = build(0.6 * dt0);
+  std::istringstream is(at40);
+  b.load(is);
+  for (int k = 0; k < 40; ++k) b.step();
+  CHECK(state(b) == at80);
+  CHECK(b.frozen_count() == a.frozen_count());
+  CHECK(b.frozen_internal_energy() == a.frozen_internal_energy());
+  CHECK(at80 != at40);
 }
 
 TEST_CASE("neighbour skin changes the cost, not the result", "[checkpoint][axisymmetric]") {

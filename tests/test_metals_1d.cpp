@@ -194,7 +194,18 @@ TEST_CASE("time-step controls: freezing the particle below dt_min lets the run g
   CHECK_THROWS_AS(stop.step(), run_error);
   o.freeze_below_dt_min = true;
   solver<policies<geometry::planar_1d>, M> s(o, std::move(b));
+  const auto t0 = s.sum();
   for (int k = 0; k < 20; ++k) s.step();
+  // Frozen particles leave the dynamics with their mass and energy
+  // accounted: what is left plus what was frozen is the initial budget (the
+  // slab starts at rest with e = 0, so any energy is created; freezing
+  // without recomputing the rates left one step of the outlier's 40 GPa
+  // push in its neighbours and created 43 J/m^2).
+  const auto t1 = s.sum();
+  CHECK(t1.mass + s.frozen_mass() == Approx(t0.mass).epsilon(1e-12));
+  CHECK(t1.energy() + s.frozen_kinetic_energy() + s.frozen_internal_energy() ==
+        Approx(t0.energy()).epsilon(1e-3));
+  CHECK(s.get<0>().m[25] == 0.0);
   // The outlier is frozen first; neighbours it compresses may follow.
   CHECK(s.frozen_count() >= 1);
   CHECK(s.frozen_count() < 10);

@@ -50,6 +50,12 @@ class material_stress {
     bool bulk = false;    ///< isotropic (bulk) failure
     /// 1 where failed, 0 otherwise (the "damage" of this model).
     real max_damage() const noexcept { return failed != 0 ? 1.0 : 0.0; }
+    /// Applies `v` to every field (checkpoints: solver::save/load).
+    template <class V>
+    void fields(V&& v) {
+      v(failed);
+      v(bulk);
+    }
   };
 
   /// Validates tensile_*_Pa, shear_*_Pa in (0, 1e30]; every `fails[d]` must

@@ -85,6 +85,15 @@ class orthotropic_softening {
       for (real d : D) m = std::max(m, d);
       return m;
     }
+    /// Applies `v` to every field (checkpoints: solver::save/load).
+    template <class V>
+    void fields(V&& v) {
+      v(D);
+      v(kappa);
+      v(r);
+      v(softening);
+      v(initiated);
+    }
   };
 
   /// Validates: tensile_11_Pa .. shear_12_Pa in (0, 1e30] (sentinels such as

@@ -82,6 +82,20 @@ struct orthotropic_state {
   mat3 stress_global() const { return R * voigt::to_stress(stress) * R.transpose(); }
   /// Pressure of the nominal stress, -tr/3 [Pa].
   real pressure() const noexcept { return eos::pressure_of(stress); }
+  /// Applies `v` to every field, the failure state's included (checkpoints:
+  /// solver::save/load; a field added here must be added there too).
+  template <class V>
+  void fields(V&& v) {
+    v(R);
+    v(rho);
+    v(e);
+    v(eps_d);
+    v(stress_eff);
+    v(stress);
+    v(epsbar_p);
+    v(open);
+    failure.fields(v);
+  }
 };
 
 /// What one material-point step returns.

@@ -177,10 +177,20 @@ struct sph_options {
   /// 0 disables the check.
   real dt_min = 1e-15;
   /// What a step below dt_min does: false (default) stops the run with the
-  /// report above; true freezes the limiting particle (it stops moving, no
-  /// longer limits the time step, keeps interacting as a rigid point) and
-  /// goes on, accounting the frozen mass and kinetic energy in
-  /// `solver::frozen_mass()` / `frozen_kinetic_energy()`.
+  /// report above; true freezes the limiting particle and goes on. A frozen
+  /// particle is taken out of the dynamics: it stays where it is (at rest,
+  /// for output) but its mass is set to zero, so it no longer enters any
+  /// neighbour's density, force or energy sums and no longer limits the
+  /// time step (erosion, as hydrocodes erode elements that limit dt). Its
+  /// mass, momentum, kinetic and internal energy at that moment are
+  /// accounted in `solver::frozen_mass()`, `frozen_momentum()`,
+  /// `frozen_kinetic_energy()`, `frozen_internal_energy()`, so that
+  /// `sum()` plus them is the budget of the whole scene. (Decision: an
+  /// earlier version kept frozen particles as rigid points with their last
+  /// pressure; in the Whipple shield such points, over-compressed near the
+  /// axis to 2.5 rho0 and tens of MJ/kg, kept pushing their neighbours with
+  /// a pressure nothing could relieve and created up to 7x the impact
+  /// energy.)
   bool freeze_below_dt_min = false;
   /// Symmetry planes x[axis] = position, modelled by mirrored ghost
   /// particles; the real particles lie on the side x[axis] >= position.
@@ -394,6 +404,10 @@ class solver {
   real frozen_mass() const noexcept { return frozen_mass_; }
   /// Kinetic energy those particles had when frozen [J].
   real frozen_kinetic_energy() const noexcept { return frozen_ke_; }
+  /// Internal energy (sum m e) those particles had when frozen [J].
+  real frozen_internal_energy() const noexcept { return frozen_ie_; }
+  /// Momentum (sum m v) those particles had when frozen [kg m/s].
+  vec<D> frozen_momentum() const noexcept { return frozen_p_; }
   /// Number of frozen particles.
   long frozen_count() const noexcept { return frozen_n_; }
   /// Steps whose fixed time step exceeded the CFL limit (dt_fixed only).
@@ -461,11 +475,7 @@ class solver {
   /// a solver of the same scene continues the run bit for bit.
   void save(std::ostream& os) const {
     namespace b = io::bin;
-    for_each_body([&](const auto& bd, std::size_t) {
-      if constexpr (std::remove_cvref_t<decltype(bd)>::is_point)
-        throw std::logic_error("checkpoint: bodies of material-point models (" + bd.mat.name + ") are not supported yet");
-    });
-    b::put<std::uint32_t>(os, 0x68766931u);  // "hvi1"
+    b::put<std::uint32_t>(os, 0x68766932u);  // "hvi2" (hvi1 + frozen particles)
     b::put<std::uint32_t>(os, static_cast<std::uint32_t>(n_bodies));
     for_each_body([&](const auto& bd, std::size_t) {
       b::put_mats(os, bd.x);
@@ -480,7 +490,18 @@ class solver {
         b::put_vec(os, bd.eps_p);
       }
       if constexpr (std::remove_cvref_t<decltype(bd)>::can_fail) b::put_vec(os, bd.failed);
+      if constexpr (std::remove_cvref_t<decltype(bd)>::is_point) {
+        // Material-point states field by field (no padding bytes in the file).
+        b::put<std::uint64_t>(os, bd.pt.size());
+        for (auto st : bd.pt) st.fields([&](const auto& f) { b::put(os, f); });
+      }
     });
+    for (const auto& fz : frozen_) b::put_vec(os, fz);
+    b::put(os, frozen_mass_);
+    b::put(os, frozen_ke_);
+    b::put(os, frozen_ie_);
+    for (int d = 0; d < D; ++d) b::put(os, frozen_p_[d]);
+    b::put<std::int64_t>(os, frozen_n_);
     for (const auto& w : rho_init_) b::put_vec(os, w);
     b::put(os, time_);
     b::put(os, last_dt_);
@@ -512,7 +533,7 @@ class solver {
     std::uint32_t magic = 0, nb = 0;
     b::get(is, magic);
     b::get(is, nb);
-    if (magic != 0x68766931u || nb != n_bodies) throw std::runtime_error("checkpoint: not an hvi state of this scene");
+    if (magic != 0x68766932u || nb != n_bodies) throw std::runtime_error("checkpoint: not an hvi state of this scene");
     for_each_body([&](auto& bd, std::size_t k) {
       const std::size_t n = bd.size();
       b::get_mats(is, bd.x);
@@ -527,12 +548,26 @@ class solver {
         b::get_vec(is, bd.eps_p);
       }
       if constexpr (std::remove_cvref_t<decltype(bd)>::can_fail) b::get_vec(is, bd.failed);
+      if constexpr (std::remove_cvref_t<decltype(bd)>::is_point) {
+        std::uint64_t np = 0;
+        b::get(is, np);
+        if (np != n) throw std::runtime_error("checkpoint: body '" + bd.name + "' has a different number of material points");
+        for (auto& st : bd.pt) st.fields([&](auto& f) { b::get(is, f); });
+      }
       if (bd.size() != n || bd.v.size() != n || bd.m.size() != n)
         throw std::runtime_error("checkpoint: body " + std::to_string(k) + " ('" + bd.name + "') has " +
                                  std::to_string(bd.size()) + " particles, the scene " + std::to_string(n));
       bd.allocate();
       if constexpr (hoop) bd.mp.assign(n, 0.0);
     });
+    for (auto& fz : frozen_) b::get_vec(is, fz);
+    b::get(is, frozen_mass_);
+    b::get(is, frozen_ke_);
+    b::get(is, frozen_ie_);
+    for (int d = 0; d < D; ++d) b::get(is, frozen_p_[d]);
+    std::int64_t fn = 0;
+    b::get(is, fn);
+    frozen_n_ = fn;
     for (auto& w : rho_init_) b::get_vec(is, w);
     std::int64_t st = 0, rh = 0, cn = 0;
     b::get(is, time_);
@@ -583,6 +618,7 @@ class solver {
     }
     while (opt_.freeze_below_dt_min && std::isfinite(dt) && dt > 0.0 && dt < opt_.dt_min) {
       freeze(lim.body, lim.particle);
+      rates();  // without the frozen particle's contributions to its neighbours' rates
       lim = limit();
       dt = opt_.dt_fixed > 0.0 ? opt_.dt_fixed : lim.dt;
     }
@@ -709,7 +745,7 @@ class solver {
       const auto& fz = frozen_[k];
 #pragma omp parallel for schedule(static) if (n >= parallel_threshold)
       for (std::size_t i = 0; i < n; ++i) {
-        if (!fz.empty() && fz[i]) {  // frozen: a rigid point at rest
+        if (!fz.empty() && fz[i]) {  // frozen: at rest, massless, out of the dynamics
           bd.x[i] = bd.x_n[i];
           bd.v[i].setZero();
           continue;
@@ -850,8 +886,11 @@ class solver {
       fz[i] = 1;
       frozen_mass_ += bd.m[i];
       frozen_ke_ += 0.5 * bd.m[i] * bd.v[i].squaredNorm();
+      frozen_ie_ += bd.m[i] * bd.e[i];
+      frozen_p_ += bd.m[i] * bd.v[i];
       ++frozen_n_;
       bd.v[i].setZero();
+      bd.m[i] = 0.0;  // out of every neighbour sum (see sph_options::freeze_below_dt_min)
     });
   }
 
@@ -1191,7 +1230,8 @@ class solver {
   // and its mirrored copy on the symmetry ghosts.
   std::array<std::vector<mat<D>>, n_bodies> art_R_{};
   std::array<std::vector<mat<D>>, n_bodies> art_R_ghost_{};
-  real frozen_mass_ = 0, frozen_ke_ = 0;
+  real frozen_mass_ = 0, frozen_ke_ = 0, frozen_ie_ = 0;
+  vec<D> frozen_p_ = vec<D>::Zero();
   long frozen_n_ = 0;
   long steps_ = 0;
   long rhs_evals_ = 0;
