@@ -6,6 +6,7 @@
 #include "hvi/io/csv.hpp"
 #include "hvi/io/json.hpp"
 #include "hvi/io/progress.hpp"
+#include "hvi/io/svg.hpp"
 #include "hvi/io/vtp.hpp"
 
 #include <cctype>
@@ -793,4 +794,53 @@ TEST_CASE("progress: quiet prints nothing; real clock works", "[io][progress]") 
   CHECK(prog.update(3, 0.5, 0.1));
   CHECK(os.str().rfind("step 3  t = 0.5 s  dt = 0.1 s  50.0%  ETA ", 0) == 0);
   CHECK(prog.elapsed_s() >= 0.0);
+}
+
+namespace {
+// The smallest thing write_svg_cross_section draws: bodies with x, m, h.
+struct fake_body {
+  std::vector<hvi::vec<2>> x;
+  std::vector<double> m, h;
+  std::size_t size() const { return x.size(); }
+};
+struct fake_solver {
+  static constexpr int D = 2;
+  std::vector<fake_body> bodies;
+  template <class F>
+  void for_each_body(F&& f) const {
+    for (std::size_t k = 0; k < bodies.size(); ++k) f(bodies[k], k);
+  }
+};
+}  // namespace
+
+TEST_CASE("write_svg_cross_section: one mirrored dot per particle, legend, massless left out", "[io][svg]") {
+  fake_solver s;
+  s.bodies.resize(2);
+  for (int i = 0; i < 5; ++i) {
+    s.bodies[0].x.push_back(hvi::vec<2>(1e-3 * i, 2e-3));
+    s.bodies[0].m.push_back(i == 4 ? 0.0 : 1.0);  // the last one frozen (massless)
+    s.bodies[0].h.push_back(1e-4);
+  }
+  s.bodies[1].x.push_back(hvi::vec<2>(0.0, 0.0));
+  s.bodies[1].m.push_back(1.0);
+  s.bodies[1].h.push_back(1e-4);
+  const auto path = std::filesystem::temp_directory_path() / "hvi_test_cross_section.svg";
+  hvi::io::svg_options o;
+  o.title = "a <test> & more";
+  hvi::io::write_svg_cross_section(path, s, {"projectile", "plate"}, o);
+  std::ifstream in(path);
+  const std::string t((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // 4 + 1 particles drawn at +r and -r, plus 2 legend dots.
+  CHECK(count_of(t, "<circle") == 2 * 5 + 2);
+  CHECK(count_of(t, ">projectile<") == 1);
+  CHECK(count_of(t, ">plate<") == 1);
+  CHECK(t.find("a &lt;test&gt; &amp; more") != std::string::npos);
+  CHECK(t.rfind("</svg>") != std::string::npos);
+  // Without the mirror only the particles themselves.
+  o.mirror = false;
+  hvi::io::write_svg_cross_section(path, s, {"projectile", "plate"}, o);
+  std::ifstream in2(path);
+  const std::string t2((std::istreambuf_iterator<char>(in2)), std::istreambuf_iterator<char>());
+  CHECK(count_of(t2, "<circle") == 5 + 2);
+  std::filesystem::remove(path);
 }
