@@ -16,6 +16,7 @@ option(HVI_BUILD_TESTS "Build the hvi test suite" ${HVI_IS_TOP_LEVEL})
 option(HVI_BUILD_EXAMPLES "Build the hvi example programs" ${HVI_IS_TOP_LEVEL})
 option(HVI_BUILD_BENCHMARKS "Build the hvi micro-benchmarks" ${HVI_IS_TOP_LEVEL})
 option(HVI_OPENMP "Use OpenMP in examples/tests/benchmarks" ON)
+option(HVI_FUZZ "Build libFuzzer targets of the text input formats (clang)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)

@@ -5,6 +5,9 @@
 //
 //   whipple_shield --json
 //   whipple_shield --stuffing KFRP --snapshot-dir snaps --json
+//   whipple_shield --scene my_shield.toml --json      (scene file: whipple_options.hpp)
+//   whipple_shield --checkpoint-every 5000 --checkpoint-dir ck
+//   whipple_shield --restart ck/checkpoint_00010000.bin
 //
 // Scene (all positions along the shot line z, t = 0 at first contact):
 //  - projectile: sphere of --diameter (6.0 mm), Al 1100-O (Steinberg-Guinan),
@@ -29,17 +32,28 @@
 // integrates; set explicitly), v_max = 10 km/s, and a minimum time step of
 // --dt-min-fraction (0.3) x the undisturbed CFL step of the scene (at rest,
 // no viscous term; 6.3 ns by default) with sph_options::freeze_below_dt_min:
-// a particle whose own CFL step falls below it is frozen (stops moving,
-// keeps interacting as a rigid point) and the run goes on; frozen count,
-// mass and kinetic energy are reported. Without it the default run does not
-// finish: debris that has expanded to a few percent of its solid density
-// (ring particles moving away from the axis) is recompressed on the
-// stuffing, and with Autodyn's Gamma rho = const expansion branch its
-// internal energy and sound speed run away (c of 1e5-1e6 m/s within a
-// microsecond, time steps of 1e-11 s). The thesis met the same at this
-// moment (§12.3, DM1 and KFRP runs stopped at Autodyn's minimum time step;
-// it lowered the minimum and went on). With a fixed h (variable_h = false)
-// the same debris drove a density negative (run_error) at 17 us.
+// a particle whose own CFL step falls below it is frozen -- taken out of
+// the dynamics (massless, at rest; its mass, kinetic and internal energy
+// are accounted and reported) -- and the run goes on. And every EOS uses a
+// constant Grueneisen coefficient below its reference density
+// (--expansion-gamma constant; eos::expansion_gruneisen): with Autodyn's
+// Gamma rho = const, hot debris that has expanded to a few percent of its
+// solid density keeps a pressure of several GPa and a sound speed of
+// 1e5 m/s (tests/test_eos_cards.cpp). The thesis met collapsing time steps
+// at this moment (§12.3, DM1 and KFRP runs stopped at Autodyn's minimum time
+// step; it lowered the minimum and went on). Measured on the default DM2
+// run (this version, 150 us, one core each, both runs side by side):
+//                          --expansion-gamma constant   autodyn
+//   velocity caps                     0                 52937 (30 kJ removed)
+//   frozen particles                  50 (0.3 g)        84 (0.4 g)
+//   energy change (frozen incl.)      +97%              +290%
+//   rear wall perforated              no                no
+// The energy still created sits in the frozen particles (3.4 kJ of internal
+// energy when frozen): projectile and bumper particles squeezed near the
+// axis to 2.2-2.5 rho0 with 60-75 MJ/kg -- the axis over-compression of
+// the axisymmetric formulation, not yet solved (issue notes). The particles
+// still in the run hold +31% of the impact energy at 150 us (+0.7% at 20 us,
+// -1.4% at 50 us, +7.6% at 100 us).
 //
 // Resolution (h = spacing, as Autodyn; per layer, each reduced slightly so
 // that a whole number of spacings fills the thickness: the requested h is
@@ -90,8 +104,15 @@
 //  - <L>_hole: the attached fragment holds no particle of L within 2 h_L of
 //    the axis (a through-hole at the shot line), for information;
 //  - capped_kinetic_energy_J (solver::capped_kinetic_energy()), frozen
-//    particles/mass/kinetic energy, energy_change_rel (total energy, end vs
-//    start), particles per body, steps, time_us, wall_s, the spacings used.
+//    particles/mass/kinetic/internal energy, energy_change_rel (total
+//    energy at the end, the frozen particles' included, against the start),
+//    particles per body, steps, time_us, wall_s, the spacings used,
+//    expansion_gamma.
+// Restart (--checkpoint-every N --checkpoint-dir D, --restart FILE,
+// --end-step N, --final-state FILE): a restart file is the scene as
+// scene-file text, this program's own state (energy at the start, snapshot
+// and history bookkeeping) and solver::save; a restarted run reproduces the
+// uninterrupted one byte for byte (tests/cli_checks.sh).
 // With --snapshot-dir DIR, CSV particle snapshots (io::write_snapshot_csv)
 // are written at 5, 20, 50, 100 us and at the end time, named
 // whipple_t<us>us.csv; examples/plot_whipple.py draws them
@@ -117,7 +138,10 @@
 // stays within about 40 mm of the axis, so the clamped rim of the default
 // does change the stuffing's response.
 //
-// Default runs (this version, 150 us): DM2 and KFRP: bumper perforated,
+// (The radius check and the stuffing comparison below were measured with
+// the previous version: frozen particles kept as rigid points, Autodyn's
+// expansion branch. To be repeated.)
+// Default runs of that version (150 us): DM2 and KFRP: bumper perforated,
 // stuffing perforated in the detached sense (DM2: no primary debris
 // through; KFRP: 17 mg = 5% of the projectile mass), rear wall not
 // perforated, energy +77% / +60%, 76 / 73 particles frozen (0.30 g, about
@@ -130,16 +154,22 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "common.hpp"
+#include "whipple_options.hpp"
 #include "hvi/boundary/fixed_velocity.hpp"
+#include "hvi/io/atomic_file.hpp"
+#include "hvi/io/binary.hpp"
 #include "hvi/io/json.hpp"
 #include "hvi/io/progress.hpp"
 #include "hvi/io/snapshot.hpp"
+#include "hvi/io/svg.hpp"
 #include "hvi/material/cards/cards.hpp"
 #include "hvi/material/cards/composites.hpp"
 #include "hvi/measure/fragments.hpp"
@@ -147,17 +177,6 @@
 #include "hvi/solver/solver.hpp"
 
 namespace {
-
-struct options {
-  std::string stuffing = "DM2", snapshot_dir;
-  double diameter_mm = 6.0, velocity = 6591.0;
-  double bumper_mm = 2.5, stuffing_mm = 9.6, wall_mm = 4.75;
-  double stuffing_gap_mm = 70.0, wall_gap_mm = 120.0;
-  double bumper_radius_mm = 40.0, radius_mm = 50.0;
-  double h_projectile_mm = 0.3, h_bumper_mm = 0.3, h_stuffing_mm = 0.6, h_wall_mm = 0.6;
-  double end_time_us = 150.0, dt_min_fraction = 0.3;
-  bool json = false, quiet = false, no_freeze = false;
-};
 
 /// One layer of the shield: body index, faces, spacing, held rim particles.
 struct layer {
@@ -221,7 +240,7 @@ layer_measures measure_layer(const S& s, const layer& L, double m_proj, bool wit
 }
 
 template <class Stuffing>
-int run(const Stuffing& stuffing_mat, const options& o) {
+int run(const Stuffing& stuffing_mat, const whipple::options& o) {
   using namespace hvi;
   using M = cards::metal_sg;
   const double mm = 1e-3;
@@ -232,9 +251,16 @@ int run(const Stuffing& stuffing_mat, const options& o) {
   const double Rb = o.bumper_radius_mm * mm, R = o.radius_mm * mm;
   const double zs = tb + o.stuffing_gap_mm * mm, zw = tb + o.wall_gap_mm * mm;
 
-  body<2, M> proj("projectile", cards::al1100_o()), bumper("bumper", cards::al6061_t6());
-  body<2, Stuffing> stuff("stuffing", stuffing_mat);
-  body<2, M> wall("rear_wall", cards::al2024_t4());
+  const auto xg = o.expansion_gamma == "autodyn" ? eos::expansion_gruneisen::gamma_rho_constant
+                                                  : eos::expansion_gruneisen::gamma_constant;
+  auto with_expansion = [&](auto m) {
+    if constexpr (requires { m.coupling; }) m.coupling.set_expansion(xg);
+    else m.eos.set_expansion(xg);
+    return m;
+  };
+  body<2, M> proj("projectile", with_expansion(cards::al1100_o())), bumper("bumper", with_expansion(cards::al6061_t6()));
+  body<2, Stuffing> stuff("stuffing", with_expansion(stuffing_mat));
+  body<2, M> wall("rear_wall", with_expansion(cards::al2024_t4()));
   scene::fill_sphere<geometry::axisymmetric>(proj, vec<2>(-Rp - 0.5 * hp, 0), Rp, hp, vec<2>(o.velocity, 0), hp);
   scene::fill_plate<geometry::axisymmetric>(bumper, 0.0, tb, Rb, hb, hb);
   scene::fill_plate<geometry::axisymmetric>(stuff, zs, ts, R, hs, hs);
@@ -278,6 +304,21 @@ int run(const Stuffing& stuffing_mat, const options& o) {
     char name[64];
     std::snprintf(name, sizeof name, "whipple_t%04.0fus.csv", t_nominal * 1e6);
     io::write_snapshot_csv(std::filesystem::path(o.snapshot_dir) / name, s);
+    // The cross-section picture, the same window at every time.
+    std::snprintf(name, sizeof name, "whipple_t%04.0fus.svg", t_nominal * 1e6);
+    io::svg_options so_svg;
+    char title[160];
+    std::snprintf(title, sizeof title, "stuffed Whipple shield, %s stuffing, %.2f mm Al 1100-O at %.0f m/s: t = %.0f us",
+                  o.stuffing.c_str(), o.diameter_mm, o.velocity, t_nominal * 1e6);
+    so_svg.title = title;
+    so_svg.lo0 = -2.0 * Rp - 5 * mm;
+    so_svg.hi0 = zw + tw + 15 * mm;
+    so_svg.hi1 = std::max(Rb, R) + 5 * mm;
+    so_svg.lo1 = -so_svg.hi1;
+    io::write_svg_cross_section(std::filesystem::path(o.snapshot_dir) / name, s,
+                                {"projectile (Al 1100-O)", "bumper (Al 6061-T6)", "stuffing (" + o.stuffing + ")",
+                                 "rear wall (Al 2024-T4)"},
+                                so_svg);
   };
   std::vector<double> hist_t;
   std::vector<double> hist_px[3], hist_detached[3];
@@ -292,12 +333,58 @@ int run(const Stuffing& stuffing_mat, const options& o) {
 
   io::progress prog(std::cerr, t_end);
   prog.set_quiet(o.quiet);
-  const double energy0 = s.sum().energy();
+  double energy0 = s.sum().energy();
   const auto wall0 = std::chrono::steady_clock::now();
-  std::size_t next_snap = 0;
+  std::uint64_t next_snap = 0;
   double next_record = 10e-6;
+  // Restart files: the scene text, then this loop's own state (energy
+  // budget, snapshot and history bookkeeping), then the solver's state.
+  auto put_run_state = [&](std::ostream& out) {
+    namespace b = io::bin;
+    b::put(out, energy0);
+    b::put(out, next_snap);
+    b::put(out, next_record);
+    b::put_vec(out, hist_t);
+    for (std::size_t l = 0; l < 3; ++l) {
+      b::put_vec(out, hist_px[l]);
+      b::put_vec(out, hist_detached[l]);
+    }
+    s.save(out);
+  };
+  if (!o.restart.empty()) {
+    std::ifstream in(o.restart, std::ios::binary);
+    whipple::read_checkpoint_scene(in, o.restart);
+    namespace b = io::bin;
+    b::get(in, energy0);
+    b::get(in, next_snap);
+    b::get(in, next_record);
+    b::get_vec(in, hist_t);
+    for (std::size_t l = 0; l < 3; ++l) {
+      b::get_vec(in, hist_px[l]);
+      b::get_vec(in, hist_detached[l]);
+    }
+    s.load(in);
+  }
+  auto write_state = [&](const std::filesystem::path& path) {
+    io::write_atomically(path, [&](std::ostream& out) {
+      const std::string text = whipple::scene_text(o);
+      out << whipple::checkpoint_tag << " " << text.size() << "\n" << text;
+      put_run_state(out);
+    });
+  };
+  auto checkpoint = [&] {
+    char name[64];
+    std::snprintf(name, sizeof name, "checkpoint_%08ld.bin", s.steps());
+    write_state(std::filesystem::path(o.checkpoint_dir) / name);
+  };
+  long last_checkpoint = -1;
   while (s.time() < t_end) {
+    if (o.end_step > 0 && s.steps() >= o.end_step) break;
     s.step();
+    if (o.checkpoint_every > 0 && s.steps() % o.checkpoint_every == 0) {
+      checkpoint();
+      last_checkpoint = s.steps();
+    }
     prog.update(s.steps(), s.time(), s.last_dt());
     if (debug && s.steps() % 500 == 0) {
       const auto lm = s.limit();
@@ -313,6 +400,8 @@ int run(const Stuffing& stuffing_mat, const options& o) {
     }
   }
   prog.finish(s.steps(), s.time());
+  if (o.checkpoint_every > 0 && last_checkpoint != s.steps()) checkpoint();  // the step where the run stopped
+  if (!o.final_state.empty()) write_state(o.final_state);
   record();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
@@ -322,7 +411,7 @@ int run(const Stuffing& stuffing_mat, const options& o) {
   j.set("wall_thickness_mm", o.wall_mm).set("stuffing_gap_mm", o.stuffing_gap_mm).set("wall_gap_mm", o.wall_gap_mm);
   j.set("bumper_radius_mm", o.bumper_radius_mm).set("radius_mm", o.radius_mm);
   j.set("h_projectile_mm", hp / mm).set("h_bumper_mm", hb / mm).set("h_stuffing_mm", hs / mm);
-  j.set("h_wall_mm", hw / mm).set("projectile_mass_kg", m_proj);
+  j.set("h_wall_mm", hw / mm).set("projectile_mass_kg", m_proj).set("expansion_gamma", o.expansion_gamma);
   j.set("time_us", s.time() * 1e6).set("end_time_us", o.end_time_us);
   std::vector<layer_measures> res;
   for (const auto& L : layers) {
@@ -337,8 +426,10 @@ int run(const Stuffing& stuffing_mat, const options& o) {
   j.set("capped_kinetic_energy_J", s.capped_kinetic_energy()).set("capped_count", s.capped_count());
   j.set("dt_reference_s", dt_ref).set("dt_min_s", so.dt_min);
   j.set("frozen_particles", s.frozen_count()).set("frozen_mass_kg", s.frozen_mass());
-  j.set("frozen_kinetic_energy_J", s.frozen_kinetic_energy());
-  j.set("energy_change_rel", (s.sum().energy() - energy0) / energy0);
+  j.set("frozen_kinetic_energy_J", s.frozen_kinetic_energy()).set("frozen_internal_energy_J", s.frozen_internal_energy());
+  // Energy budget: what the particles hold now plus what frozen particles took out of the run.
+  const double energy_end = s.sum().energy() + s.frozen_kinetic_energy() + s.frozen_internal_energy();
+  j.set("energy_change_rel", (energy_end - energy0) / energy0);
   j.set("particles", static_cast<long>(n_particles));
   j.set("particles_projectile", static_cast<long>(counts[0])).set("particles_bumper", static_cast<long>(counts[1]));
   j.set("particles_stuffing", static_cast<long>(counts[2])).set("particles_rear_wall", static_cast<long>(counts[3]));
@@ -364,7 +455,7 @@ int run(const Stuffing& stuffing_mat, const options& o) {
     std::cout << "  projectile mass " << m_proj * 1e3 << " g, capped kinetic energy " << s.capped_kinetic_energy()
               << " J, frozen " << s.frozen_count() << " particles (" << s.frozen_mass() * 1e3 << " g, "
               << s.frozen_kinetic_energy() << " J), total energy change "
-              << 100.0 * (s.sum().energy() - energy0) / energy0 << "%\n";
+              << 100.0 * (energy_end - energy0) / energy0 << "% (frozen particles' energy included)\n";
   }
   return 0;
 }
@@ -375,60 +466,16 @@ int main(int argc, char** argv) {
   CLI::App app{"Stuffed Whipple shield (thesis ch. 12): 6 mm Al 1100-O sphere onto bumper, stuffing, rear wall "
                "(2D axisymmetric)",
                "whipple_shield"};
-  options o;
-  app.add_option("--diameter", o.diameter_mm, "projectile diameter [mm]")->capture_default_str();
-  app.add_option("--velocity", o.velocity, "impact speed [m/s]")->capture_default_str();
-  app.add_option("--stuffing", o.stuffing, "stuffing card: DM1, DM2 or KFRP")->capture_default_str();
-  app.add_option("--bumper-thickness", o.bumper_mm, "Al 6061-T6 bumper thickness [mm]")->capture_default_str();
-  auto* st = app.add_option("--stuffing-thickness", o.stuffing_mm,
-                            "stuffing thickness [mm] (default 9.6 for DM1/DM2, 5.7 for KFRP)");
-  app.add_option("--wall-thickness", o.wall_mm, "Al 2024-T4 rear wall thickness [mm]")->capture_default_str();
-  app.add_option("--stuffing-gap", o.stuffing_gap_mm, "bumper rear face to stuffing front face [mm]")
-      ->capture_default_str();
-  app.add_option("--wall-gap", o.wall_gap_mm, "bumper rear face to rear wall front face [mm]")->capture_default_str();
-  app.add_option("--bumper-radius", o.bumper_radius_mm, "bumper radius [mm] (the shield's: 100)")
-      ->capture_default_str();
-  app.add_option("--radius", o.radius_mm, "stuffing and rear wall radius [mm] (the shield's: 200)")
-      ->capture_default_str();
-  app.add_option("--h-projectile", o.h_projectile_mm, "projectile spacing = h [mm]")->capture_default_str();
-  app.add_option("--h-bumper", o.h_bumper_mm, "bumper spacing [mm] (fitted to the thickness)")->capture_default_str();
-  app.add_option("--h-stuffing", o.h_stuffing_mm, "stuffing spacing [mm] (fitted to the thickness)")
-      ->capture_default_str();
-  app.add_option("--h-wall", o.h_wall_mm, "rear wall spacing [mm] (fitted to the thickness)")->capture_default_str();
-  app.add_option("--end-time", o.end_time_us, "end of the run after first contact [us]")->capture_default_str();
-  app.add_option("--snapshot-dir", o.snapshot_dir, "write CSV snapshots at 5, 20, 50, 100 us and the end time here");
-  app.add_option("--dt-min-fraction", o.dt_min_fraction,
-                 "minimum time step as a fraction of the undisturbed CFL step; a particle below it is frozen")
-      ->capture_default_str();
-  app.add_flag("--no-freeze", o.no_freeze, "stop the run (exit 2) instead of freezing particles below --dt-min");
-  app.add_flag("--json", o.json, "print one JSON object on stdout");
-  app.add_flag("--quiet", o.quiet, "no progress on stderr");
+  whipple::options o;
+  whipple::add_options(app, o);
   return hvi_examples::run_program(app, argc, argv, [&] {
-    using hvi::require_in;
-    using hvi::detail::fmt;
-    require_in("", "diameter", o.diameter_mm, 0.5, 50.0);
-    require_in("", "velocity", o.velocity, 100.0, 15000.0);
-    if (o.stuffing != "DM1" && o.stuffing != "DM2" && o.stuffing != "KFRP")
-      throw hvi::parameter_error("stuffing", "parameter stuffing = '" + o.stuffing + "' must be DM1, DM2 or KFRP");
-    if (st->count() == 0) o.stuffing_mm = o.stuffing == "KFRP" ? 5.7 : 9.6;
-    require_in("", "bumper-thickness", o.bumper_mm, 0.1, 100.0);
-    require_in("", "stuffing-thickness", o.stuffing_mm, 0.1, 100.0);
-    require_in("", "wall-thickness", o.wall_mm, 0.1, 100.0);
-    require_in("", "stuffing-gap", o.stuffing_gap_mm, 0.0, 2000.0);
-    require_in("", "wall-gap", o.wall_gap_mm, 0.0, 2000.0);
-    if (o.wall_gap_mm < o.stuffing_gap_mm + o.stuffing_mm)
-      throw hvi::parameter_error("wall-gap", "parameter wall-gap = " + fmt(o.wall_gap_mm) +
-                                                 " mm puts the rear wall inside the stuffing: it must be at least "
-                                                 "stuffing-gap + stuffing-thickness = " +
-                                                 fmt(o.stuffing_gap_mm + o.stuffing_mm) + " mm");
-    require_in("", "bumper-radius", o.bumper_radius_mm, 5.0, 1000.0);
-    require_in("", "radius", o.radius_mm, 5.0, 1000.0);
-    require_in("", "h-projectile", o.h_projectile_mm, 0.02, 0.5 * o.diameter_mm);
-    require_in("", "h-bumper", o.h_bumper_mm, 0.02, o.bumper_mm);
-    require_in("", "h-stuffing", o.h_stuffing_mm, 0.02, o.stuffing_mm);
-    require_in("", "h-wall", o.h_wall_mm, 0.02, o.wall_mm);
-    require_in("", "end-time", o.end_time_us, 0.01, 2000.0);
-    require_in("", "dt-min-fraction", o.dt_min_fraction, 0.0, 0.9);
+    if (!o.restart.empty()) {
+      std::ifstream in(o.restart, std::ios::binary);
+      if (!in) throw hvi::parameter_error("restart", "parameter restart = '" + o.restart + "': cannot open the file");
+      whipple::read_scene_text(whipple::read_checkpoint_scene(in, o.restart), o);
+    }
+    whipple::validate(o);
+    if (!o.checkpoint_dir.empty()) std::filesystem::create_directories(o.checkpoint_dir);
     if (o.stuffing == "DM1") return run(hvi::cards::dm1(), o);
     if (o.stuffing == "KFRP") return run(hvi::cards::kfrp(), o);
     return run(hvi::cards::dm2(), o);

@@ -8,3 +8,4 @@ target_compile_definitions(hvi_tests PRIVATE HVI_SOURCE_DIR="${PROJECT_SOURCE_DI
 include(Catch)
 # Passive OpenMP waiting: spinning threads are very slow on a loaded 2-core machine.
 catch_discover_tests(hvi_tests PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+add_subdirectory(fuzz)

@@ -28,6 +28,26 @@ expect_exit 1 "flyer" "$bin/flyer_plate" --flyer DM9 --target Al6061-T6 --veloci
 expect_exit 1 "velocity" "$bin/flyer_plate" --flyer C45 --target Al6061-T6 --velocity abc
 expect_exit 1 "mb-gcm2" "$bin/ble" --model stuffed-whipple --velocity-kms 2 --angle-deg 0 --tw-cm 0.475 --rho-w 2.78 --rho-p 2.7 --standoff-cm 12 --sigma-ksi 47
 
+# whipple_shield's scene file (--scene, TOML subset): bad keys and values exit 1 naming them.
+tmp=$(mktemp -d)
+printf 'diameterx = 5\n' >"$tmp/unknown.toml"
+printf 'diameter = -5\n' >"$tmp/range.toml"
+printf 'stuffing = "DM9"\n' >"$tmp/card.toml"
+expect_exit 1 "diameterx" "$bin/whipple_shield" --scene "$tmp/unknown.toml"
+expect_exit 1 "parameter diameter" "$bin/whipple_shield" --scene "$tmp/range.toml"
+expect_exit 1 "parameter stuffing" "$bin/whipple_shield" --scene "$tmp/card.toml"
+expect_exit 1 "scene" "$bin/whipple_shield" --scene "$tmp/missing.toml"
+printf '# a scene\ndiameter = 5.0\nvelocity = 7000\nend-time = 0.05\n' >"$tmp/ok.toml"
+out=$("$bin/whipple_shield" --scene "$tmp/ok.toml" --velocity 5000 --json --quiet 2>/dev/null)
+if [ "$(printf '%s\n' "$out" | wc -l)" -eq 1 ] && printf '%s' "$out" | /usr/bin/python3 -c '
+import json, sys
+o = json.load(sys.stdin)
+assert o["diameter_mm"] == 5.0 and o["velocity_mps"] == 5000.0, o  # file value, command line overrides
+for k in ("bumper_perforated", "stuffing_perforated", "rear_wall_perforated"):
+    assert isinstance(o[k], bool), k'; then pass=$((pass + 1)); else echo "FAIL: whipple_shield --scene: $out"; fail=$((fail + 1)); fi
+expect_exit 1 "parameter expansion-gamma" "$bin/whipple_shield" --expansion-gamma ideal
+rm -rf "$tmp"
+
 # --json: exactly one line on stdout, a JSON object with the documented keys.
 out=$("$bin/flyer_plate" --flyer Al6061-T6 --target Al6061-T6 --velocity 1000 --hydro --json 2>/dev/null)
 if [ "$(printf '%s\n' "$out" | wc -l)" -eq 1 ] && printf '%s' "$out" | /usr/bin/python3 -c '
@@ -57,6 +77,23 @@ if cmp -s "$tmp/A" "$tmp/B" && ! cmp -s "$tmp/A" "$tmp/D/checkpoint_00000100.bin
 else
   echo "FAIL: restarted piekutowski state differs from the uninterrupted run"; fail=$((fail + 1))
 fi
+rm -rf "$tmp"
+
+# The same for whipple_shield (material-point stuffing, frozen particles, its own histories), KFRP scene.
+tmp=$(mktemp -d)
+"$bin/whipple_shield" --stuffing KFRP --end-step 200 --final-state "$tmp/A" --quiet >/dev/null
+"$bin/whipple_shield" --stuffing KFRP --end-step 100 --checkpoint-every 100 --checkpoint-dir "$tmp/D" --quiet >/dev/null
+"$bin/whipple_shield" --restart "$tmp/D/checkpoint_00000100.bin" --end-step 200 --final-state "$tmp/B" --quiet >/dev/null
+if cmp -s "$tmp/A" "$tmp/B" && ! cmp -s "$tmp/A" "$tmp/D/checkpoint_00000100.bin" && grep -aq 'stuffing = "KFRP"' "$tmp/B"; then
+  pass=$((pass + 1))
+else
+  echo "FAIL: restarted whipple_shield state differs from the uninterrupted run"; fail=$((fail + 1))
+fi
+head -c 100 "$tmp/A" >"$tmp/truncated.bin"
+expect_exit 1 "parameter restart" "$bin/whipple_shield" --restart "$tmp/truncated.bin"
+printf 'not a checkpoint\n' >"$tmp/junk.bin"
+expect_exit 1 "parameter restart" "$bin/whipple_shield" --restart "$tmp/junk.bin"
+expect_exit 1 "parameter checkpoint-dir" "$bin/whipple_shield" --checkpoint-every 10
 rm -rf "$tmp"
 echo "cli: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]
