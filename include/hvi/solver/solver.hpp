@@ -141,6 +141,31 @@ struct symmetry_plane {
 ///    measured in tests/test_stability.cpp.
 enum class energy_form { per_particle, symmetric };
 
+/// Discretisation of the axisymmetric momentum and energy equations (used
+/// only in geometry::axisymmetric; see geometry/axisymmetric.hpp).
+///  - `conservative` (experimental, not the default): the neighbour's part of every pair term is
+///    weighted by r_j/r_i and the hoop force -sigma_tt/(rho r) acts
+///    radially; with ring masses M = 2 pi r m this makes the pair forces
+///    of real particles equal and opposite (axial momentum exact) and
+///    balances the hoop work sigma_tt v_r/(rho r) of the energy equation
+///    (total energy exact with energy_form::symmetric). Continuum limit:
+///    (1/r) div(r sigma/rho) + sigma:grad(1/rho)-terms = div(sigma)/rho plus
+///    the cylindrical terms.
+///  - `area_mass`: the planar sums with area masses and the cylindrical
+///    terms (S_rr - S_tt)/(rho r), S_zr/(rho r) added per particle (Johnson,
+///    Stryk & Beissel 1996). An isolated ring moving to the axis is then
+///    compressed by -rho v_r/r and heated with no force acting on it: energy
+///    is created near the axis. The default: `conservative` relies on the
+///    kernel-gradient consistency sum_j V_j (x_j - x_i) (x) grad W = I to
+///    cancel its hoop force p/(rho r) against the weighted pressure sum, and
+///    on the particle lattice near the axis that holds to a few per cent
+///    only: a uniformly compressed cylinder (tests/test_axisymmetric.cpp)
+///    then drifts 0.36 k dx in radial velocity near the axis (area_mass:
+///    < 0.05) and its density by 3% (< 1%). A consistent form needs the
+///    density summation and the variational terms of Garcia-Senz, Relano,
+///    Cabezon & Bravo 2009 (MNRAS 392:346); not done yet.
+enum class axisymmetric_form { conservative, area_mass };
+
 /// Run-time options of the SPH loop, each with its default and meaning.
 struct sph_options {
   real alpha = 1.0;    ///< linear artificial-viscosity coefficient (Monaghan 1992)
@@ -198,6 +223,8 @@ struct sph_options {
   /// Form of the energy equation (see energy_form): `symmetric` (default:
   /// exact total-energy conservation by the spatial scheme) or `per_particle`.
   energy_form energy = energy_form::symmetric;
+  /// Discretisation of the axisymmetric equations (see axisymmetric_form).
+  axisymmetric_form axisymmetric = axisymmetric_form::area_mass;
   /// Monaghan's artificial stress against the tensile instability: its
   /// epsilon (0: off, the default; 0.3 is the value of Monaghan 2000 and
   /// Gray, Monaghan & Swift 2001). Applied to the pairs involving a body with
@@ -1054,10 +1081,10 @@ class solver {
       // Artificial stress of i and of the neighbour blocks (null: off or no deviatoric stress).
       const mat<D>* Ri = art_of<A>(art_R_, i);
       [&]<std::size_t... B>(std::index_sequence<B...>) {
-        (pair_sum<A == B>(ba, i, std::get<B>(bodies_), offsets_[B], offsets_[B + 1], nbrs, acc, Ri, art_of<B>(art_R_, 0)),
+        (pair_sum<A == B, false>(ba, i, std::get<B>(bodies_), offsets_[B], offsets_[B + 1], nbrs, acc, Ri, art_of<B>(art_R_, 0)),
          ...);
         if (!opt_.symmetry.empty())
-          (pair_sum<false>(ba, i, std::get<B>(ghosts_), offsets_[n_bodies + B], offsets_[n_bodies + B + 1], nbrs, acc, Ri,
+          (pair_sum<false, true>(ba, i, std::get<B>(ghosts_), offsets_[n_bodies + B], offsets_[n_bodies + B + 1], nbrs, acc, Ri,
                            art_of<B>(art_R_ghost_, 0)),
            ...);
       }
@@ -1069,8 +1096,12 @@ class solver {
         const real r = radius(ba, i), vr = ba.v[i][1];
         ba.drho[i] -= ba.rho[i] * vr / r;
         real sigma_tt = -ba.p[i];
-        if constexpr (BodyA::has_deviatoric) {
-          sigma_tt += ba.S[i](2, 2);
+        if constexpr (BodyA::has_deviatoric) sigma_tt += ba.S[i](2, 2);
+        if (opt_.axisymmetric == axisymmetric_form::conservative) {
+          // The r_j/r_i weighting supplies sigma_rr/(rho r) and sigma_zr/(rho r); what remains of
+          // the cylindrical terms is the hoop force -sigma_tt/(rho r) (radial).
+          ba.a[i][1] -= sigma_tt / (ba.rho[i] * r);
+        } else if constexpr (BodyA::has_deviatoric) {
           ba.a[i][1] += (ba.S[i](1, 1) - ba.S[i](2, 2)) / (ba.rho[i] * r);
           // Axial hoop term sigma_zr/(rho r) of (div sigma)_z = d_z s_zz + d_r s_rz + s_rz/r.
           ba.a[i][0] += ba.S[i](0, 1) / (ba.rho[i] * r);
@@ -1119,7 +1150,7 @@ class solver {
   // Sums the pair terms of particle i of body `ba` over its neighbours in the
   // block [lo_, hi_) of the global list, which belong to body (or ghost
   // body) `bb`. `Same` is true when bb is ba itself (skip i).
-  template <bool Same, class BodyA, class BodyB, class Span>
+  template <bool Same, bool Ghost, class BodyA, class BodyB, class Span>
   void pair_sum(const BodyA& ba, std::size_t i, const BodyB& bb, std::size_t block_lo, std::size_t block_hi, const Span& nbrs,
                 accum& acc, const mat<D>* Ri, const mat<D>* Rb) const {
     const auto lo = static_cast<std::uint32_t>(block_lo);
@@ -1142,6 +1173,17 @@ class solver {
     if (art) {
       if (Ri) R_i = *Ri;
       inv_Wdp = 1.0 / kernel_type::template W<D>(opt_.artificial_stress_spacing, 1.0);
+    }
+    // Axisymmetric conservative form: the neighbour's part of each pair term
+    // carries the weight r_j/r_i, i.e. the mass mjw = M_j/(2 pi r_i) instead
+    // of the area mass m_j = M_j/(2 pi r_j); for a ghost (mirror image) the
+    // signed radius of the image, so that r*f is extended oddly across the axis.
+    [[maybe_unused]] real inv_2pi_ri = 0, inv_ri = 0;
+    [[maybe_unused]] bool weighted = false;
+    if constexpr (hoop) {
+      weighted = opt_.axisymmetric == axisymmetric_form::conservative;
+      inv_ri = 1.0 / radius(ba, i);
+      inv_2pi_ri = inv_ri / (2.0 * std::numbers::pi);
     }
     for (auto it = first; it != last; ++it) {
       const std::size_t j = *it - lo;
@@ -1171,7 +1213,36 @@ class solver {
       }
       const real coef = pi_r2 + bb.pr2[j] + Pi;
       acc.de_visc += mj * Pi * vgW;
-      if constexpr (devA || devB) {
+      [[maybe_unused]] real mjw = mj;
+      if constexpr (hoop) {
+        if (weighted) {
+          if constexpr (Ghost) mjw = mj * bb.x[j][1] * inv_ri;
+          else mjw = bb.m[j] * inv_2pi_ri;
+        }
+      }
+      if (hoop && weighted) {
+        // sum_j [m_j sigma_i/rho_i^2 + mjw sigma_j/rho_j^2] grad W, viscosity with (m_j + mjw)/2.
+        const real cw = mj * pi_r2 + mjw * bb.pr2[j];
+        vec<D> SgW = vec<D>::Zero();
+        if constexpr (devA) SgW += mj * (Si_r2 * gW);
+        if constexpr (devB) SgW += mjw * (bb.Sr2[j].template topLeftCorner<D, D>() * gW);
+        acc.a += SgW - (cw + 0.5 * (mj + mjw) * Pi) * gW;
+        acc.de += (cw + mj * Pi) * vgW - vij.dot(SgW);
+        if constexpr (devA || devB) {
+          if (art) {
+            const real f = kernel_type::template W<D>(r / hij, 1.0) * inv_Wdp;
+            real fn = 1.0;
+            for (int q = 0; q < opt_.artificial_stress_n; ++q) fn *= f;
+            mat<D> Rij = mj * R_i;
+            if (Rb) Rij += mjw * Rb[j];
+            const vec<D> RgW = fn * (Rij * gW);
+            const real w = vij.dot(RgW);
+            acc.a += RgW;
+            acc.de -= w;
+            acc.de_visc -= w;
+          }
+        }
+      } else if constexpr (devA || devB) {
         // Deviatoric part of (sigma_i/rho_i^2 + sigma_j/rho_j^2) grad W.
         mat<D> Sij = Si_r2;
         if constexpr (devB) Sij += bb.Sr2[j].template topLeftCorner<D, D>();
@@ -1183,7 +1254,7 @@ class solver {
         acc.de += mj * coef * vgW;
       }
       if constexpr (devA || devB) {
-        if (art) {
+        if (art && !(hoop && weighted)) {
           // + f^n (R_i + R_j) grad W, f = W(r, h_ij)/W(dp, h_ij) = W(r/h_ij, 1)/W(dp/h_ij, 1);
           // its work as the viscous term's (both energy forms).
           const real f = kernel_type::template W<D>(r / hij, 1.0) * inv_Wdp;
