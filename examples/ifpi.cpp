@@ -4,6 +4,8 @@
 // plate's rear free surface.
 //
 //   ifpi --model DM1 --velocity 573 --csv dm1_573.csv --json
+//   ifpi --model DM1 --velocity 573 --checkpoint-every 500 --checkpoint-dir ck
+//   ifpi --restart ck/checkpoint_00001000.bin --csv dm1_573.csv --json
 //
 // First plateau: the UHMWPE/C45 interface state by impedance matching on
 // the two linear Us-up Hugoniots (UHMWPE: the card's C1, S1; C45: Table
@@ -15,10 +17,28 @@
 // the median free-surface velocity over the first 40% of the interval
 // between the shock's breakout at the witness rear and the first later
 // jump of more than 10% of the plateau (documented in README).
+//
+// Restart (--checkpoint-every N --checkpoint-dir D, --restart FILE,
+// --end-step N, --final-state FILE): a restart file is the scene (--model,
+// --velocity, --h, --end-time) as its first text line, then the
+// free-surface history so far and solver::save; a restarted run reproduces
+// the uninterrupted one byte for byte (tests/cli_checks.sh). With
+// --end-step the JSON also has `completed` (the run reached --end-time);
+// a run stopped before the end of the plateau window reports the plateau
+// as null.
 #include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <sstream>
+#include <stdexcept>
 
 #include "common.hpp"
+#include "hvi/io/atomic_file.hpp"
+#include "hvi/io/binary.hpp"
 #include "hvi/io/csv.hpp"
 #include "hvi/io/json.hpp"
 #include "hvi/io/progress.hpp"
@@ -29,6 +49,48 @@
 
 namespace {
 
+struct options {
+  // Scene (stored in restart files).
+  std::string model = "DM2";
+  double velocity = 573.0, h_mm = 0.05, end_ns = 6000.0;
+  // Run control and output (from the command line, also on restart).
+  std::string csv, checkpoint_dir, restart, final_state;
+  long checkpoint_every = 0, end_step = 0;
+  bool json = false, quiet = false;
+
+  /// The scene part as a restart file's first line (full precision).
+  std::string scene_line() const {
+    std::ostringstream s;
+    s.precision(17);
+    s << "hvi-ifpi-checkpoint model=" << model << " velocity=" << velocity << " h_mm=" << h_mm
+      << " end_ns=" << end_ns << "\n";
+    return s.str();
+  }
+  /// Reads the scene part back from a restart file's first line.
+  void parse_scene_line(const std::string& line) {
+    std::istringstream s(line);
+    std::string tag, kv;
+    s >> tag;
+    if (tag != "hvi-ifpi-checkpoint")
+      throw hvi::parameter_error("restart", "parameter restart = '" + restart + "' is not an ifpi restart file");
+    try {
+      while (s >> kv) {
+        const auto eq = kv.find('=');
+        if (eq == std::string::npos) throw std::invalid_argument(kv);
+        const std::string k = kv.substr(0, eq), v = kv.substr(eq + 1);
+        if (k == "model") model = v;
+        else if (k == "velocity") velocity = std::stod(v);
+        else if (k == "h_mm") h_mm = std::stod(v);
+        else if (k == "end_ns") end_ns = std::stod(v);
+        else throw std::invalid_argument(kv);
+      }
+    } catch (const std::exception& e) {
+      throw hvi::parameter_error("restart", "parameter restart = '" + restart + "': unreadable scene item '" +
+                                                std::string(e.what()) + "'");
+    }
+  }
+};
+
 /// Us-up Hugoniot of a composite's linear shock EOS, for impedance matching.
 struct linear_hugoniot {
   double rho0, c0, s1;
@@ -37,12 +99,13 @@ struct linear_hugoniot {
 };
 
 template <class PE>
-int run(const PE& pe, double v, double h, double end_ns, const std::string& csv, bool json, bool quiet) {
+int run(const PE& pe, const options& o) {
   using namespace hvi;
   if constexpr (!requires { pe.coupling.eos().s1(); }) {
     throw parameter_error("model", "parameter model = '" + pe.name +
                                        "' has a polynomial EOS; the IFPI cards are the shock-EOS ones (DM0, DM1, DM2, IM1-IM4)");
   } else {
+  const double v = o.velocity, h = o.h_mm * 1e-3;
   const auto steel = cards::c45();
   using S = cards::metal_elastic;
   body<1, S> base("base", steel), witness("witness", steel);
@@ -53,18 +116,59 @@ int run(const PE& pe, double v, double h, double end_ns, const std::string& csv,
   scene::detail::fill_line(plate, -Lp, n(Lp), h, v, h);
   scene::detail::fill_line(witness, 0.0, n(Lw), h, 0.0, h);
   solver<policies<geometry::planar_1d>, S, PE, S> s({}, std::move(base), std::move(plate), std::move(witness));
-  const double t_end = end_ns * 1e-9;
-  io::progress prog(std::cerr, t_end);
-  prog.set_quiet(quiet);
+  const double t_end = o.end_ns * 1e-9;
   std::vector<double> t, ufs;
+  // Restart files: the scene line, this loop's own state (the free-surface
+  // history so far), then the solver's state.
+  auto put_run_state = [&](std::ostream& out) {
+    io::bin::put_vec(out, t);
+    io::bin::put_vec(out, ufs);
+    s.save(out);
+  };
+  if (!o.restart.empty()) {
+    std::ifstream in(o.restart, std::ios::binary);
+    std::string line;
+    std::getline(in, line);
+    try {
+      io::bin::get_vec(in, t);
+      io::bin::get_vec(in, ufs);
+      if (t.size() != ufs.size()) throw std::runtime_error("checkpoint: histories of different lengths");
+      s.load(in);
+      if (in.peek() != std::char_traits<char>::eof()) throw std::runtime_error("checkpoint: trailing bytes");
+    } catch (const std::exception& e) {
+      throw parameter_error("restart", "parameter restart = '" + o.restart + "': " + e.what());
+    }
+  }
+  auto write_state = [&](const std::filesystem::path& path) {
+    io::write_atomically(path, [&](std::ostream& out) {
+      out << o.scene_line();
+      put_run_state(out);
+    });
+  };
+  auto checkpoint = [&] {
+    char name[64];
+    std::snprintf(name, sizeof name, "checkpoint_%08ld.bin", s.steps());
+    write_state(std::filesystem::path(o.checkpoint_dir) / name);
+  };
+  io::progress prog(std::cerr, t_end, 2.0, s.time());
+  prog.set_quiet(o.quiet);
   const auto wall0 = std::chrono::steady_clock::now();
+  long last_checkpoint = -1;
   while (s.time() < t_end) {
+    if (o.end_step > 0 && s.steps() >= o.end_step) break;
     s.step();
     t.push_back(s.time());
     ufs.push_back(s.template get<2>().v.back()[0]);
     prog.update(s.steps(), s.time(), s.last_dt());
+    if (o.checkpoint_every > 0 && s.steps() % o.checkpoint_every == 0) {
+      checkpoint();
+      last_checkpoint = s.steps();
+    }
   }
   prog.finish(s.steps(), s.time());
+  if (o.checkpoint_every > 0 && last_checkpoint != s.steps()) checkpoint();  // the step where the run stopped
+  if (!o.final_state.empty()) write_state(o.final_state);
+  const bool completed = s.time() >= t_end;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   // Exact first plateau.
   const auto& E = pe.coupling.eos();
@@ -91,10 +195,12 @@ int run(const PE& pe, double v, double h, double end_ns, const std::string& csv,
       if (t[k] >= t_break + 30e-9 && t[k] <= t_break + 0.6 * T_rt) w.push_back(ufs[k]);
     std::sort(w.begin(), w.end());
     if (!w.empty()) plateau = w[w.size() / 2];
+    // A run stopped (--end-step) inside the window has no plateau yet.
+    if (!completed && !(s.time() > t_break + 0.6 * T_rt)) plateau = NAN;
   }
   const double t_next = t_break + T_rt;
-  if (!csv.empty()) {
-    io::csv_writer out(csv, {"t_s", "u_fs_mps"});
+  if (!o.csv.empty()) {
+    io::csv_writer out(o.csv, {"t_s", "u_fs_mps"});
     for (std::size_t k = 0; k < t.size(); ++k) out.row({t[k], ufs[k]});
   }
   io::json_object j;
@@ -104,8 +210,12 @@ int run(const PE& pe, double v, double h, double end_ns, const std::string& csv,
   j.set("impedance_match_elastic_mps", u_elastic);
   j.set("breakout_ns", t_break * 1e9).set("second_step_expected_ns", t_next * 1e9);
   j.set("steps", s.steps()).set("wall_s", wall);
-  if (json) std::cout << j.str() << "\n";
-  else std::cout << "first plateau " << plateau << " m/s (impedance match " << u_exact << " m/s)\n";
+  if (o.end_step > 0) j.set("completed", completed);
+  if (o.json) std::cout << j.str() << "\n";
+  else {
+    if (!completed) std::cout << "stopped at step " << s.steps() << ", t = " << s.time() * 1e9 << " ns (--end-step)\n";
+    std::cout << "first plateau " << plateau << " m/s (impedance match " << u_exact << " m/s)\n";
+  }
   return 0;
   }
 }
@@ -114,22 +224,36 @@ int run(const PE& pe, double v, double h, double end_ns, const std::string& csv,
 
 int main(int argc, char** argv) {
   CLI::App app{"IFPI: C45 base + UHMWPE plate into a C45 witness plate, rear free-surface velocity", "ifpi"};
-  std::string model = "DM2", csv;
-  double v = 573.0, h_mm = 0.05, end_ns = 6000.0;
-  bool json = false, quiet = false;
-  app.add_option("--model", model, "UHMWPE card (DM0, DM1, DM2, IM1-IM4, HB26T)")->capture_default_str();
-  app.add_option("--velocity", v, "impact speed [m/s]")->capture_default_str();
-  app.add_option("--h", h_mm, "smoothing length = particle spacing [mm]")->capture_default_str();
-  app.add_option("--end-time", end_ns, "simulated time [ns]")->capture_default_str();
-  app.add_option("--csv", csv, "write the free-surface velocity history");
-  app.add_flag("--json", json, "print one JSON object on stdout");
-  app.add_flag("--quiet", quiet, "no progress on stderr");
+  options o;
+  app.add_option("--model", o.model, "UHMWPE card (DM0, DM1, DM2, IM1-IM4, HB26T)")->capture_default_str();
+  app.add_option("--velocity", o.velocity, "impact speed [m/s]")->capture_default_str();
+  app.add_option("--h", o.h_mm, "smoothing length = particle spacing [mm]")->capture_default_str();
+  app.add_option("--end-time", o.end_ns, "simulated time [ns]")->capture_default_str();
+  app.add_option("--csv", o.csv, "write the free-surface velocity history");
+  app.add_option("--checkpoint-every", o.checkpoint_every, "write a restart file every N steps (and at the last step)");
+  app.add_option("--checkpoint-dir", o.checkpoint_dir, "directory of the restart files (checkpoint_<step>.bin)");
+  app.add_option("--restart", o.restart, "continue the run stored in this restart file (scene and state come from it)");
+  app.add_option("--end-step", o.end_step, "stop after this step");
+  app.add_option("--final-state", o.final_state, "write the full final state (deterministic binary) to this file");
+  app.add_flag("--json", o.json, "print one JSON object on stdout");
+  app.add_flag("--quiet", o.quiet, "no progress on stderr");
   return hvi_examples::run_program(app, argc, argv, [&] {
-    hvi::require_in("", "velocity", v, 1.0, 5000.0);
-    hvi::require_in("", "h", h_mm, 0.005, 0.5);
-    hvi::require_in("", "end-time", end_ns, 1.0, 1e5);
-    if (model == "KFRP") throw hvi::parameter_error("model", "parameter model = 'KFRP' is not a UHMWPE card");
-    return hvi::cards::with_composite_card(
-        model, [&](const auto& pe) { return run(pe, v, h_mm * 1e-3, end_ns, csv, json, quiet); }, "model");
+    if (!o.restart.empty()) {
+      std::ifstream in(o.restart, std::ios::binary);
+      if (!in) throw hvi::parameter_error("restart", "parameter restart = '" + o.restart + "': cannot open the file");
+      std::string line;
+      std::getline(in, line);
+      o.parse_scene_line(line);
+    }
+    hvi::require_in("", "checkpoint-every", static_cast<double>(o.checkpoint_every), 0.0, 1e12);
+    hvi::require_in("", "end-step", static_cast<double>(o.end_step), 0.0, 1e12);
+    if (o.checkpoint_every > 0 && o.checkpoint_dir.empty())
+      throw hvi::parameter_error("checkpoint-dir", "parameter checkpoint-dir is required with --checkpoint-every");
+    if (!o.checkpoint_dir.empty()) std::filesystem::create_directories(o.checkpoint_dir);
+    hvi::require_in("", "velocity", o.velocity, 1.0, 5000.0);
+    hvi::require_in("", "h", o.h_mm, 0.005, 0.5);
+    hvi::require_in("", "end-time", o.end_ns, 1.0, 1e5);
+    if (o.model == "KFRP") throw hvi::parameter_error("model", "parameter model = 'KFRP' is not a UHMWPE card");
+    return hvi::cards::with_composite_card(o.model, [&](const auto& pe) { return run(pe, o); }, "model");
   });
 }

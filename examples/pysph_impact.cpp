@@ -3,6 +3,8 @@
 // bench/pysph_compare.sh (bench/PYSPH.md says what was compared and how).
 //
 //   pysph_impact --steps 200 --threads 2 --json
+//   pysph_impact --steps 200 --checkpoint-every 100 --checkpoint-dir ck
+//   pysph_impact --restart ck/checkpoint_00000100.bin --json
 //
 // Scene, as the PySPH example builds it: a 5 mm-radius steel disc at
 // 3.1 km/s along +x onto a 2 mm x 40 mm aluminium plate at rest, 2D planar,
@@ -38,11 +40,25 @@
 // step_wall_s is the wall time of the stepping loop alone (scene building
 // and the solver's construction excluded; the first neighbour build is in
 // the first step, as PySPH's is in its "Run took").
+//
+// Restart (--checkpoint-every N --checkpoint-dir D, --restart FILE,
+// --end-step N, --final-state FILE): a restart file is the scene (--steps,
+// --materials) as its first text line, then the energy at the start and the
+// CFL-exceeded count so far (the solver does not store it) and
+// solver::save; a restarted run reproduces the uninterrupted one byte for
+// byte (tests/cli_checks.sh). The run ends after step --steps (counted from
+// the start of the run, also on restart) or --end-step. step_wall_s and
+// particle_steps_per_s cover the steps taken by this process, without the
+// time spent writing restart files.
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -51,6 +67,8 @@
 #endif
 
 #include "common.hpp"
+#include "hvi/io/atomic_file.hpp"
+#include "hvi/io/binary.hpp"
 #include "hvi/io/json.hpp"
 #include "hvi/kernel/gaussian.hpp"
 #include "hvi/material/cards/cards.hpp"
@@ -62,10 +80,42 @@ namespace {
 using namespace hvi;
 
 struct options {
+  // Scene (stored in restart files).
   long steps = 200;
+  std::string materials = "von-mises";
+  // Run control and output (from the command line, also on restart).
   int threads = 0;
-  std::string materials = "von-mises", positions;
+  std::string positions, checkpoint_dir, restart, final_state;
+  long checkpoint_every = 0, end_step = 0;
   bool json = false;
+
+  /// The scene part as a restart file's first line.
+  std::string scene_line() const {
+    std::ostringstream s;
+    s << "hvi-pysph-impact-checkpoint steps=" << steps << " materials=" << materials << "\n";
+    return s.str();
+  }
+  /// Reads the scene part back from a restart file's first line.
+  void parse_scene_line(const std::string& line) {
+    std::istringstream s(line);
+    std::string tag, kv;
+    s >> tag;
+    if (tag != "hvi-pysph-impact-checkpoint")
+      throw parameter_error("restart", "parameter restart = '" + restart + "' is not a pysph_impact restart file");
+    try {
+      while (s >> kv) {
+        const auto eq = kv.find('=');
+        if (eq == std::string::npos) throw std::invalid_argument(kv);
+        const std::string k = kv.substr(0, eq), v = kv.substr(eq + 1);
+        if (k == "steps") steps = std::stol(v);
+        else if (k == "materials" && (v == "von-mises" || v == "cards")) materials = v;
+        else throw std::invalid_argument(kv);
+      }
+    } catch (const std::exception& e) {
+      throw parameter_error("restart", "parameter restart = '" + restart + "': unreadable scene item '" +
+                                           std::string(e.what()) + "'");
+    }
+  }
 };
 
 // The example's parameters (impact.py, "Parameters" and "general").
@@ -167,11 +217,57 @@ int run(const options& o, const MS& steel, const MA& aluminium) {
   so.variable_h = false;  // the example's UpdateSmoothingLengthFromVolume group is commented out
   // Bodies in the example's order: [plate, projectile].
   solver<policies<geometry::planar_2d, kernel::gaussian>, MA, MS> s(so, std::move(plate), std::move(projectile));
-  const double e0 = s.sum().energy();
+  double e0 = s.sum().energy();
+  // The CFL-exceeded steps of the run before the restart (not in solver::save).
+  std::int64_t cfl_before = 0;
+  // Restart files: the scene line, this loop's own state, then the solver's state.
+  auto put_run_state = [&](std::ostream& out) {
+    io::bin::put(out, e0);
+    io::bin::put<std::int64_t>(out, cfl_before + s.cfl_exceeded());
+    s.save(out);
+  };
+  if (!o.restart.empty()) {
+    std::ifstream in(o.restart, std::ios::binary);
+    std::string line;
+    std::getline(in, line);
+    try {
+      io::bin::get(in, e0);
+      io::bin::get(in, cfl_before);
+      s.load(in);
+      if (in.peek() != std::char_traits<char>::eof()) throw std::runtime_error("checkpoint: trailing bytes");
+    } catch (const std::exception& e) {
+      throw parameter_error("restart", "parameter restart = '" + o.restart + "': " + e.what());
+    }
+  }
+  auto write_state = [&](const std::filesystem::path& path) {
+    io::write_atomically(path, [&](std::ostream& out) {
+      out << o.scene_line();
+      put_run_state(out);
+    });
+  };
+  double io_s = 0.0;  // wall time spent writing restart files inside the loop
+  auto checkpoint = [&] {
+    const auto t0 = std::chrono::steady_clock::now();
+    char name[64];
+    std::snprintf(name, sizeof name, "checkpoint_%08ld.bin", s.steps());
+    write_state(std::filesystem::path(o.checkpoint_dir) / name);
+    io_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  const long steps0 = s.steps();
+  long last_checkpoint = -1;
 
   const auto wall0 = std::chrono::steady_clock::now();
-  for (long k = 0; k < o.steps; ++k) s.step();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  while (s.steps() < o.steps) {
+    if (o.end_step > 0 && s.steps() >= o.end_step) break;
+    s.step();
+    if (o.checkpoint_every > 0 && s.steps() % o.checkpoint_every == 0) {
+      checkpoint();
+      last_checkpoint = s.steps();
+    }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() - io_s;
+  if (o.checkpoint_every > 0 && last_checkpoint != s.steps()) checkpoint();  // the step where the run stopped
+  if (!o.final_state.empty()) write_state(o.final_state);
 
   const double e1 = s.sum().energy();
 #ifdef _OPENMP
@@ -179,7 +275,8 @@ int run(const options& o, const MS& steel, const MA& aluminium) {
 #else
   const int threads = 1;
 #endif
-  const double particle_steps = static_cast<double>(n) * static_cast<double>(o.steps);
+  const long steps_run = s.steps() - steps0;  // by this process
+  const double particle_steps = static_cast<double>(n) * static_cast<double>(steps_run);
   io::json_object j;
   j.set("program", "pysph_impact")
       .set("materials", o.materials)
@@ -191,7 +288,7 @@ int run(const options& o, const MS& steel, const MA& aluminium) {
       .set("threads", threads)
       .set("dt_s", dt)
       .set("t_end_s", s.time())
-      .set("cfl_exceeded_steps", s.cfl_exceeded())
+      .set("cfl_exceeded_steps", cfl_before + s.cfl_exceeded())
       .set("energy_rel_change", (e1 - e0) / e0)
       .set("particle_steps_per_s", wall > 0.0 ? particle_steps / wall : 0.0);
   if (o.json) {
@@ -221,8 +318,26 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::IsMember({"von-mises", "cards"}));
   app.add_option("--positions", o.positions, "write the initial particle positions (CSV, 17 digits) to this file");
+  app.add_option("--checkpoint-every", o.checkpoint_every, "write a restart file every N steps (and at the last step)");
+  app.add_option("--checkpoint-dir", o.checkpoint_dir, "directory of the restart files (checkpoint_<step>.bin)");
+  app.add_option("--restart", o.restart, "continue the run stored in this restart file (scene and state come from it)");
+  app.add_option("--end-step", o.end_step, "stop after this step");
+  app.add_option("--final-state", o.final_state, "write the full final state (deterministic binary) to this file");
   app.add_flag("--json", o.json, "print one JSON object on stdout");
   return hvi_examples::run_program(app, argc, argv, [&] {
+    if (!o.restart.empty()) {
+      std::ifstream in(o.restart, std::ios::binary);
+      if (!in) throw hvi::parameter_error("restart", "parameter restart = '" + o.restart + "': cannot open the file");
+      std::string line;
+      std::getline(in, line);
+      o.parse_scene_line(line);
+    }
+    hvi::require_in("", "steps", static_cast<double>(o.steps), 0.0, 1e9);
+    hvi::require_in("", "checkpoint-every", static_cast<double>(o.checkpoint_every), 0.0, 1e12);
+    hvi::require_in("", "end-step", static_cast<double>(o.end_step), 0.0, 1e12);
+    if (o.checkpoint_every > 0 && o.checkpoint_dir.empty())
+      throw hvi::parameter_error("checkpoint-dir", "parameter checkpoint-dir is required with --checkpoint-every");
+    if (!o.checkpoint_dir.empty()) std::filesystem::create_directories(o.checkpoint_dir);
 #ifdef _OPENMP
     if (o.threads > 0) omp_set_num_threads(o.threads);
 #endif

@@ -26,6 +26,7 @@ namespace whipple {
 /// Every scene and run option of whipple_shield (defaults: the default run).
 struct options {
   std::string stuffing = "DM2", snapshot_dir = "whipple_shield_out", expansion_gamma = "constant";
+  std::string energy_form = "per-particle", axisymmetric_form = "area-mass";
   double diameter_mm = 6.0, velocity = 6591.0;
   double bumper_mm = 2.5, stuffing_mm = 9.6, wall_mm = 4.75;
   double stuffing_gap_mm = 70.0, wall_gap_mm = 120.0;
@@ -73,6 +74,14 @@ inline void add_options(CLI::App& app, options& o) {
                  "Grueneisen coefficient of every EOS below its reference density: constant (Gamma = Gamma0) or "
                  "autodyn (Gamma rho = Gamma0 rho0, the thesis' equations)")
       ->capture_default_str();
+  app.add_option("--energy-form", o.energy_form,
+                 "energy equation: per-particle (each particle's own stress power, as Autodyn) or symmetric (pair "
+                 "work, exact total energy in planar geometry)")
+      ->capture_default_str();
+  app.add_option("--axisymmetric-form", o.axisymmetric_form,
+                 "axisymmetric discretisation: area-mass (default) or conservative (experimental; "
+                 "hvi::axisymmetric_form)")
+      ->capture_default_str();
   app.add_flag("--no-freeze", o.no_freeze, "stop the run (exit 2) instead of freezing particles below --dt-min");
   app.add_flag("--json", o.json, "print one JSON object on stdout");
   app.add_flag("--quiet", o.quiet, "no progress on stderr");
@@ -97,6 +106,12 @@ inline void validate(options& o) {
     require_in("", "velocity", o.velocity, 100.0, 15000.0);
     if (o.stuffing != "DM1" && o.stuffing != "DM2" && o.stuffing != "KFRP")
       throw hvi::parameter_error("stuffing", "parameter stuffing = '" + o.stuffing + "' must be DM1, DM2 or KFRP");
+    if (o.energy_form != "per-particle" && o.energy_form != "symmetric")
+      throw hvi::parameter_error("energy-form", "parameter energy-form = '" + o.energy_form +
+                                                    "' must be per-particle or symmetric");
+    if (o.axisymmetric_form != "area-mass" && o.axisymmetric_form != "conservative")
+      throw hvi::parameter_error("axisymmetric-form", "parameter axisymmetric-form = '" + o.axisymmetric_form +
+                                                          "' must be area-mass or conservative");
     if (o.expansion_gamma != "constant" && o.expansion_gamma != "autodyn")
       throw hvi::parameter_error("expansion-gamma", "parameter expansion-gamma = '" + o.expansion_gamma +
                                                         "' must be constant or autodyn");
@@ -131,6 +146,7 @@ inline std::string scene_text(const options& o) {
   std::ostringstream s;
   s.precision(17);
   s << "stuffing = \"" << o.stuffing << "\"\nexpansion-gamma = \"" << o.expansion_gamma << "\"\n";
+  s << "energy-form = \"" << o.energy_form << "\"\naxisymmetric-form = \"" << o.axisymmetric_form << "\"\n";
   s << "diameter = " << o.diameter_mm << "\nvelocity = " << o.velocity << "\nbumper-thickness = " << o.bumper_mm
     << "\nstuffing-thickness = " << o.stuffing_mm << "\nwall-thickness = " << o.wall_mm
     << "\nstuffing-gap = " << o.stuffing_gap_mm << "\nwall-gap = " << o.wall_gap_mm

@@ -138,9 +138,20 @@
 // stays within about 40 mm of the axis, so the clamped rim of the default
 // does change the stuffing's response.
 //
-// (The radius check and the stuffing comparison below were measured with
-// the previous version: frozen particles kept as rigid points, Autodyn's
-// expansion branch. To be repeated.)
+// STUFFING COMPARISON, this version (default scene, 150 us, measured
+// side by side on the shared 2-core machine; thesis §12.3-12.4: the rear
+// wall is not perforated with any of the three stuffings):
+//              bumper  stuffing (own fragments)  rear wall  energy   caps        frozen
+//   DM2        perf.   perf. (10 g, no primary)   not perf.  +97%     0           50
+//   KFRP       perf.   perf. (17 g, no primary)   not perf.  +58%     83482/871 J 50
+//   DM1        --      numerical runaway: 4.3e9 J removed by the velocity cap,
+//                      193 frozen, "rear wall perforated" -- not a result.
+// DM2 and KFRP agree with the thesis on the perforation flags; the energy
+// budgets say the numbers behind them are not yet to be trusted. DM1's
+// Chen-yield stuffing oscillates without bound (as in the Lässig scene).
+// (The radius check below and the run of the previous version were measured
+// with frozen particles kept as rigid points and Autodyn's expansion
+// branch; the radius check is to be repeated.)
 // Default runs of that version (150 us): DM2 and KFRP: bumper perforated,
 // stuffing perforated in the detached sense (DM2: no primary debris
 // through; KFRP: 17 mg = 5% of the projectile mass), rear wall not
@@ -282,7 +293,8 @@ int run(const Stuffing& stuffing_mat, const whipple::options& o) {
 
   sph_options so;
   so.v_max = 10000.0;
-  so.energy = energy_form::per_particle;
+  so.energy = o.energy_form == "symmetric" ? energy_form::symmetric : energy_form::per_particle;
+  so.axisymmetric = o.axisymmetric_form == "conservative" ? axisymmetric_form::conservative : axisymmetric_form::area_mass;
   using solver_type =
       solver<policies<geometry::axisymmetric, kernel::cubic_bspline, boundary::fixed_velocity>, M, M, Stuffing, M>;
   // The undisturbed CFL step (sound speeds of the scene at rest, no viscous term), from a probe copy.
@@ -412,6 +424,7 @@ int run(const Stuffing& stuffing_mat, const whipple::options& o) {
   j.set("bumper_radius_mm", o.bumper_radius_mm).set("radius_mm", o.radius_mm);
   j.set("h_projectile_mm", hp / mm).set("h_bumper_mm", hb / mm).set("h_stuffing_mm", hs / mm);
   j.set("h_wall_mm", hw / mm).set("projectile_mass_kg", m_proj).set("expansion_gamma", o.expansion_gamma);
+  j.set("energy_form", o.energy_form).set("axisymmetric_form", o.axisymmetric_form);
   j.set("time_us", s.time() * 1e6).set("end_time_us", o.end_time_us);
   std::vector<layer_measures> res;
   for (const auto& L : layers) {

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Command-line checks of the example programs (run by .ci/run after the build):
-# bad input exits 1 naming the parameter; a restarted piekutowski run equals
-# the uninterrupted one byte for byte; --json prints exactly one JSON line.
+# bad input exits 1 naming the parameter; restarted piekutowski, whipple_shield
+# and lassig runs equal the uninterrupted ones byte for byte; --json prints
+# exactly one JSON line.
 set -u
 bin=${1:-build/examples}
 fail=0
@@ -89,11 +90,70 @@ if cmp -s "$tmp/A" "$tmp/B" && ! cmp -s "$tmp/A" "$tmp/D/checkpoint_00000100.bin
 else
   echo "FAIL: restarted whipple_shield state differs from the uninterrupted run"; fail=$((fail + 1))
 fi
+# And for lassig (DM2 target, restarted after the convergence checks began, card override kept).
+la="--model DM2 --h 0.4 --radius 10 --thickness 5 --set yield_stress_Pa=2e8"
+"$bin/lassig" $la --end-step 2000 --final-state "$tmp/LA" --quiet >/dev/null
+"$bin/lassig" $la --end-step 1000 --checkpoint-every 1000 --checkpoint-dir "$tmp/LD" --quiet >/dev/null
+"$bin/lassig" --restart "$tmp/LD/checkpoint_00001000.bin" --end-step 2000 --final-state "$tmp/LB" --quiet >/dev/null
+if cmp -s "$tmp/LA" "$tmp/LB" && ! cmp -s "$tmp/LA" "$tmp/LD/checkpoint_00001000.bin"; then
+  pass=$((pass + 1))
+else
+  echo "FAIL: restarted lassig state differs from the uninterrupted run"; fail=$((fail + 1))
+fi
+expect_exit 1 "parameter restart" "$bin/lassig" --restart "$tmp/A"
 head -c 100 "$tmp/A" >"$tmp/truncated.bin"
 expect_exit 1 "parameter restart" "$bin/whipple_shield" --restart "$tmp/truncated.bin"
 printf 'not a checkpoint\n' >"$tmp/junk.bin"
 expect_exit 1 "parameter restart" "$bin/whipple_shield" --restart "$tmp/junk.bin"
 expect_exit 1 "parameter checkpoint-dir" "$bin/whipple_shield" --checkpoint-every 10
+rm -rf "$tmp"
+
+# Checkpoint and restart of flyer_plate (restarted between the shock's arrival
+# at the mid gauge and at the rear surface), ifpi (after the breakout at the
+# witness's rear, inside the plateau window) and pysph_impact (after the
+# first neighbour build): final states byte-identical, reports equal but for
+# the wall-clock keys.
+same_report() {  # two JSON lines
+  /usr/bin/python3 -c '
+import json, sys
+a, b = (json.loads(x) for x in sys.argv[1:3])
+for k in ("wall_s", "step_wall_s", "particle_steps_per_s"):
+    a.pop(k, None); b.pop(k, None)
+sys.exit(0 if a == b else 1)' "$1" "$2" 2>/dev/null
+}
+tmp=$(mktemp -d)
+fp="--flyer C45 --target Al6061-T6 --velocity 2000 --h 0.05"
+ja=$("$bin/flyer_plate" $fp --end-step 600 --final-state "$tmp/FA" --json --quiet 2>/dev/null)
+"$bin/flyer_plate" $fp --end-step 300 --checkpoint-every 300 --checkpoint-dir "$tmp/FD" --quiet >/dev/null
+jb=$("$bin/flyer_plate" --restart "$tmp/FD/checkpoint_00000300.bin" --end-step 600 --final-state "$tmp/FB" --json --quiet 2>/dev/null)
+jf=$("$bin/flyer_plate" $fp --json --quiet 2>/dev/null)
+jr=$("$bin/flyer_plate" --restart "$tmp/FD/checkpoint_00000300.bin" --json --quiet 2>/dev/null)
+if cmp -s "$tmp/FA" "$tmp/FB" && ! cmp -s "$tmp/FA" "$tmp/FD/checkpoint_00000300.bin" && same_report "$ja" "$jb" &&
+  same_report "$jf" "$jr"; then
+  pass=$((pass + 1))
+else
+  echo "FAIL: restarted flyer_plate state or report differs from the uninterrupted run: $jf / $jr"; fail=$((fail + 1))
+fi
+ifp="--model DM2 --velocity 573 --h 0.1 --end-time 900"
+ja=$("$bin/ifpi" $ifp --end-step 500 --final-state "$tmp/IA" --json --quiet 2>/dev/null)
+"$bin/ifpi" $ifp --end-step 250 --checkpoint-every 250 --checkpoint-dir "$tmp/ID" --quiet >/dev/null
+jb=$("$bin/ifpi" --restart "$tmp/ID/checkpoint_00000250.bin" --end-step 500 --final-state "$tmp/IB" --json --quiet 2>/dev/null)
+if cmp -s "$tmp/IA" "$tmp/IB" && ! cmp -s "$tmp/IA" "$tmp/ID/checkpoint_00000250.bin" && same_report "$ja" "$jb"; then
+  pass=$((pass + 1))
+else
+  echo "FAIL: restarted ifpi state or report differs from the uninterrupted run: $ja / $jb"; fail=$((fail + 1))
+fi
+ja=$("$bin/pysph_impact" --end-step 20 --final-state "$tmp/PA" --json 2>/dev/null)
+"$bin/pysph_impact" --end-step 10 --checkpoint-every 10 --checkpoint-dir "$tmp/PD" >/dev/null
+jb=$("$bin/pysph_impact" --restart "$tmp/PD/checkpoint_00000010.bin" --end-step 20 --final-state "$tmp/PB" --json 2>/dev/null)
+if cmp -s "$tmp/PA" "$tmp/PB" && ! cmp -s "$tmp/PA" "$tmp/PD/checkpoint_00000010.bin" && same_report "$ja" "$jb"; then
+  pass=$((pass + 1))
+else
+  echo "FAIL: restarted pysph_impact state or report differs from the uninterrupted run: $ja / $jb"; fail=$((fail + 1))
+fi
+expect_exit 1 "parameter restart" "$bin/flyer_plate" --restart "$tmp/IA"
+expect_exit 1 "parameter restart" "$bin/ifpi" --restart "$tmp/FA"
+expect_exit 1 "parameter restart" "$bin/pysph_impact" --restart "$tmp/IA"
 rm -rf "$tmp"
 echo "cli: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]
