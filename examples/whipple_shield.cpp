@@ -54,6 +54,15 @@
 // the axisymmetric formulation, not yet solved (issue notes). The particles
 // still in the run hold +31% of the impact energy at 150 us (+0.7% at 20 us,
 // -1.4% at 50 us, +7.6% at 100 us).
+// The mechanism (tests/test_axisymmetric.cpp, "a lone ring moving to the
+// axis"): with the default axisymmetric_form::area_mass a ring particle
+// with few neighbours moving toward the axis is compressed and heated by
+// the hoop terms while no force acts on it. Two alternatives, measured on
+// the same default scene (150 us; energy change with the frozen particles'
+// energy, velocity caps, frozen particles, rear wall):
+//   --energy-form symmetric               +185%, 85287 caps (0.56 MJ), 60, not perforated
+//   --axisymmetric-form conservative      +40%, 105505 caps (43 kJ), 60, perforated (0.7 g)
+// Neither is better: the defaults stay (per-particle, area-mass).
 //
 // Resolution (h = spacing, as Autodyn; per layer, each reduced slightly so
 // that a whole number of spacings fills the thickness: the requested h is
