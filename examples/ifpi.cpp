@@ -28,16 +28,11 @@
 // as null.
 #include <chrono>
 #include <cmath>
-#include <cstdint>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
 
 #include "common.hpp"
-#include "hvi/io/atomic_file.hpp"
 #include "hvi/io/binary.hpp"
 #include "hvi/io/csv.hpp"
 #include "hvi/io/json.hpp"
@@ -54,8 +49,8 @@ struct options {
   std::string model = "DM2";
   double velocity = 573.0, h_mm = 0.05, end_ns = 6000.0;
   // Run control and output (from the command line, also on restart).
-  std::string csv, checkpoint_dir, restart, final_state;
-  long checkpoint_every = 0, end_step = 0;
+  std::string csv;
+  hvi_examples::checkpoint_options ck;
   bool json = false, quiet = false;
 
   /// The scene part as a restart file's first line (full precision).
@@ -66,28 +61,17 @@ struct options {
       << " end_ns=" << end_ns << "\n";
     return s.str();
   }
-  /// Reads the scene part back from a restart file's first line.
-  void parse_scene_line(const std::string& line) {
-    std::istringstream s(line);
-    std::string tag, kv;
-    s >> tag;
-    if (tag != "hvi-ifpi-checkpoint")
-      throw hvi::parameter_error("restart", "parameter restart = '" + restart + "' is not an ifpi restart file");
-    try {
-      while (s >> kv) {
-        const auto eq = kv.find('=');
-        if (eq == std::string::npos) throw std::invalid_argument(kv);
-        const std::string k = kv.substr(0, eq), v = kv.substr(eq + 1);
-        if (k == "model") model = v;
-        else if (k == "velocity") velocity = std::stod(v);
-        else if (k == "h_mm") h_mm = std::stod(v);
-        else if (k == "end_ns") end_ns = std::stod(v);
-        else throw std::invalid_argument(kv);
-      }
-    } catch (const std::exception& e) {
-      throw hvi::parameter_error("restart", "parameter restart = '" + restart + "': unreadable scene item '" +
-                                                std::string(e.what()) + "'");
-    }
+  /// Reads the scene part back from the first line of the restart file.
+  void read_scene() {
+    hvi_examples::read_restart_scene(ck.restart, "hvi-ifpi-checkpoint", "an ifpi restart file",
+                                     [&](const std::string& k, const std::string& v) {
+                                       if (k == "model") model = v;
+                                       else if (k == "velocity") velocity = std::stod(v);
+                                       else if (k == "h_mm") h_mm = std::stod(v);
+                                       else if (k == "end_ns") end_ns = std::stod(v);
+                                       else return false;
+                                       return true;
+                                     });
   }
 };
 
@@ -120,54 +104,31 @@ int run(const PE& pe, const options& o) {
   std::vector<double> t, ufs;
   // Restart files: the scene line, this loop's own state (the free-surface
   // history so far), then the solver's state.
-  auto put_run_state = [&](std::ostream& out) {
-    io::bin::put_vec(out, t);
-    io::bin::put_vec(out, ufs);
-    s.save(out);
-  };
-  if (!o.restart.empty()) {
-    std::ifstream in(o.restart, std::ios::binary);
-    std::string line;
-    std::getline(in, line);
-    try {
+  if (!o.ck.restart.empty())
+    hvi_examples::load_restart_state(o.ck.restart, [&](std::istream& in) {
       io::bin::get_vec(in, t);
       io::bin::get_vec(in, ufs);
       if (t.size() != ufs.size()) throw std::runtime_error("checkpoint: histories of different lengths");
       s.load(in);
-      if (in.peek() != std::char_traits<char>::eof()) throw std::runtime_error("checkpoint: trailing bytes");
-    } catch (const std::exception& e) {
-      throw parameter_error("restart", "parameter restart = '" + o.restart + "': " + e.what());
-    }
-  }
-  auto write_state = [&](const std::filesystem::path& path) {
-    io::write_atomically(path, [&](std::ostream& out) {
-      out << o.scene_line();
-      put_run_state(out);
     });
-  };
-  auto checkpoint = [&] {
-    char name[64];
-    std::snprintf(name, sizeof name, "checkpoint_%08ld.bin", s.steps());
-    write_state(std::filesystem::path(o.checkpoint_dir) / name);
-  };
+  hvi_examples::checkpointer ck(o.ck, o.scene_line(), [&](std::ostream& out) {
+    io::bin::put_vec(out, t);
+    io::bin::put_vec(out, ufs);
+    s.save(out);
+  });
   io::progress prog(std::cerr, t_end, 2.0, s.time());
   prog.set_quiet(o.quiet);
   const auto wall0 = std::chrono::steady_clock::now();
-  long last_checkpoint = -1;
   while (s.time() < t_end) {
-    if (o.end_step > 0 && s.steps() >= o.end_step) break;
+    if (ck.should_stop(s.steps())) break;
     s.step();
     t.push_back(s.time());
     ufs.push_back(s.template get<2>().v.back()[0]);
     prog.update(s.steps(), s.time(), s.last_dt());
-    if (o.checkpoint_every > 0 && s.steps() % o.checkpoint_every == 0) {
-      checkpoint();
-      last_checkpoint = s.steps();
-    }
+    ck.after_step(s.steps());
   }
   prog.finish(s.steps(), s.time());
-  if (o.checkpoint_every > 0 && last_checkpoint != s.steps()) checkpoint();  // the step where the run stopped
-  if (!o.final_state.empty()) write_state(o.final_state);
+  ck.at_end(s.steps());
   const bool completed = s.time() >= t_end;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   // Exact first plateau.
@@ -210,7 +171,7 @@ int run(const PE& pe, const options& o) {
   j.set("impedance_match_elastic_mps", u_elastic);
   j.set("breakout_ns", t_break * 1e9).set("second_step_expected_ns", t_next * 1e9);
   j.set("steps", s.steps()).set("wall_s", wall);
-  if (o.end_step > 0) j.set("completed", completed);
+  if (o.ck.end_step > 0) j.set("completed", completed);
   if (o.json) std::cout << j.str() << "\n";
   else {
     if (!completed) std::cout << "stopped at step " << s.steps() << ", t = " << s.time() * 1e9 << " ns (--end-step)\n";
@@ -230,26 +191,12 @@ int main(int argc, char** argv) {
   app.add_option("--h", o.h_mm, "smoothing length = particle spacing [mm]")->capture_default_str();
   app.add_option("--end-time", o.end_ns, "simulated time [ns]")->capture_default_str();
   app.add_option("--csv", o.csv, "write the free-surface velocity history");
-  app.add_option("--checkpoint-every", o.checkpoint_every, "write a restart file every N steps (and at the last step)");
-  app.add_option("--checkpoint-dir", o.checkpoint_dir, "directory of the restart files (checkpoint_<step>.bin)");
-  app.add_option("--restart", o.restart, "continue the run stored in this restart file (scene and state come from it)");
-  app.add_option("--end-step", o.end_step, "stop after this step");
-  app.add_option("--final-state", o.final_state, "write the full final state (deterministic binary) to this file");
+  o.ck.add_to(app);
   app.add_flag("--json", o.json, "print one JSON object on stdout");
   app.add_flag("--quiet", o.quiet, "no progress on stderr");
   return hvi_examples::run_program(app, argc, argv, [&] {
-    if (!o.restart.empty()) {
-      std::ifstream in(o.restart, std::ios::binary);
-      if (!in) throw hvi::parameter_error("restart", "parameter restart = '" + o.restart + "': cannot open the file");
-      std::string line;
-      std::getline(in, line);
-      o.parse_scene_line(line);
-    }
-    hvi::require_in("", "checkpoint-every", static_cast<double>(o.checkpoint_every), 0.0, 1e12);
-    hvi::require_in("", "end-step", static_cast<double>(o.end_step), 0.0, 1e12);
-    if (o.checkpoint_every > 0 && o.checkpoint_dir.empty())
-      throw hvi::parameter_error("checkpoint-dir", "parameter checkpoint-dir is required with --checkpoint-every");
-    if (!o.checkpoint_dir.empty()) std::filesystem::create_directories(o.checkpoint_dir);
+    if (!o.ck.restart.empty()) o.read_scene();
+    o.ck.validate();
     hvi::require_in("", "velocity", o.velocity, 1.0, 5000.0);
     hvi::require_in("", "h", o.h_mm, 0.005, 0.5);
     hvi::require_in("", "end-time", o.end_ns, 1.0, 1e5);

@@ -44,9 +44,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -54,7 +51,6 @@
 
 #include "common.hpp"
 #include "hvi/boundary/fixed_velocity.hpp"
-#include "hvi/io/atomic_file.hpp"
 #include "hvi/io/binary.hpp"
 #include "hvi/io/json.hpp"
 #include "hvi/io/progress.hpp"
@@ -75,8 +71,8 @@ struct options {
   bool freeze = false;
   std::vector<std::string> sets;
   // Run control and output (from the command line, also on restart).
-  std::string csv, checkpoint_dir, restart, final_state;
-  long checkpoint_every = 0, end_step = 0;
+  std::string csv;
+  hvi_examples::checkpoint_options ck;
   bool json = false, quiet = false;
 
   /// The scene part as a restart file's first line (full precision).
@@ -90,35 +86,25 @@ struct options {
     s << "\n";
     return s.str();
   }
-  /// Reads the scene part back from a restart file's first line.
-  void parse_scene_line(const std::string& line) {
-    std::istringstream s(line);
-    std::string tag, kv;
-    s >> tag;
-    if (tag != "hvi-lassig-checkpoint")
-      throw hvi::parameter_error("restart", "parameter restart = '" + restart + "' is not a lassig restart file");
+  /// Reads the scene part back from the first line of the restart file
+  /// (its --set items replace those of the command line).
+  void read_scene() {
     sets.clear();
-    try {
-      while (s >> kv) {
-        const auto eq = kv.find('=');
-        if (eq == std::string::npos) throw std::invalid_argument(kv);
-        const std::string k = kv.substr(0, eq), v = kv.substr(eq + 1);
-        if (k == "model") model = v;
-        else if (k == "velocity") velocity = std::stod(v);
-        else if (k == "thickness_mm") thickness_mm = std::stod(v);
-        else if (k == "radius_mm") radius_mm = std::stod(v);
-        else if (k == "h_mm") h_mm = std::stod(v);
-        else if (k == "end_time_us") end_time_us = std::stod(v);
-        else if (k == "max_velocity_factor") max_velocity_factor = std::stod(v);
-        else if (k == "dt_min_s") dt_min_s = std::stod(v);
-        else if (k == "freeze") freeze = v == "1";
-        else if (k == "set") sets.push_back(v);
-        else throw std::invalid_argument(kv);
-      }
-    } catch (const std::exception& e) {
-      throw hvi::parameter_error("restart", "parameter restart = '" + restart + "': unreadable scene item '" +
-                                                std::string(e.what()) + "'");
-    }
+    hvi_examples::read_restart_scene(ck.restart, "hvi-lassig-checkpoint", "a lassig restart file",
+                                     [&](const std::string& k, const std::string& v) {
+                                       if (k == "model") model = v;
+                                       else if (k == "velocity") velocity = std::stod(v);
+                                       else if (k == "thickness_mm") thickness_mm = std::stod(v);
+                                       else if (k == "radius_mm") radius_mm = std::stod(v);
+                                       else if (k == "h_mm") h_mm = std::stod(v);
+                                       else if (k == "end_time_us") end_time_us = std::stod(v);
+                                       else if (k == "max_velocity_factor") max_velocity_factor = std::stod(v);
+                                       else if (k == "dt_min_s") dt_min_s = std::stod(v);
+                                       else if (k == "freeze") freeze = v == "1";
+                                       else if (k == "set") sets.push_back(v);
+                                       else return false;
+                                       return true;
+                                     });
   }
 };
 
@@ -201,8 +187,23 @@ int run(const Target& target_mat, const options& o, const hvi::io::json_object& 
   bool stationary = false;
   // Restart files: the scene line, this loop's own state (the convergence
   // checks so far), then the solver's state.
-  auto put_run_state = [&](std::ostream& out) {
-    namespace b = io::bin;
+  namespace b = io::bin;
+  if (!o.ck.restart.empty())
+    hvi_examples::load_restart_state(o.ck.restart, [&](std::istream& in) {
+      b::get(in, next_check);
+      std::uint64_t n = 0;
+      b::get(in, n);
+      if (n > 1000000) throw std::runtime_error("checkpoint: implausible history length");
+      hist.resize(n);
+      for (auto& m : hist) {
+        for (double* x : {&m.v_res, &m.v_largest, &m.v_front, &m.v_peak, &m.px, &m.spall}) b::get(in, *x);
+        std::uint8_t pf = 0;
+        b::get(in, pf);
+        m.perforated = pf != 0;
+      }
+      s.load(in);
+    });
+  hvi_examples::checkpointer ck(o.ck, o.scene_line(), [&](std::ostream& out) {
     b::put(out, next_check);
     b::put<std::uint64_t>(out, hist.size());
     for (const auto& m : hist) {
@@ -210,45 +211,12 @@ int run(const Target& target_mat, const options& o, const hvi::io::json_object& 
       b::put<std::uint8_t>(out, m.perforated ? 1 : 0);
     }
     s.save(out);
-  };
-  if (!o.restart.empty()) {
-    std::ifstream in(o.restart, std::ios::binary);
-    std::string line;
-    std::getline(in, line);
-    namespace b = io::bin;
-    b::get(in, next_check);
-    std::uint64_t n = 0;
-    b::get(in, n);
-    if (n > 1000000) throw std::runtime_error("checkpoint: implausible history length");
-    hist.resize(n);
-    for (auto& m : hist) {
-      for (double* x : {&m.v_res, &m.v_largest, &m.v_front, &m.v_peak, &m.px, &m.spall}) b::get(in, *x);
-      std::uint8_t pf = 0;
-      b::get(in, pf);
-      m.perforated = pf != 0;
-    }
-    s.load(in);
-  }
-  auto write_state = [&](const std::filesystem::path& path) {
-    io::write_atomically(path, [&](std::ostream& out) {
-      out << o.scene_line();
-      put_run_state(out);
-    });
-  };
-  auto checkpoint = [&] {
-    char name[64];
-    std::snprintf(name, sizeof name, "checkpoint_%08ld.bin", s.steps());
-    write_state(std::filesystem::path(o.checkpoint_dir) / name);
-  };
-  long last_checkpoint = -1;
+  });
   while (s.time() < t_end) {
-    if (o.end_step > 0 && s.steps() >= o.end_step) break;
+    if (ck.should_stop(s.steps())) break;
     s.step();
     prog.update(s.steps(), s.time(), s.last_dt());
-    if (o.checkpoint_every > 0 && s.steps() % o.checkpoint_every == 0) {
-      checkpoint();
-      last_checkpoint = s.steps();
-    }
+    ck.after_step(s.steps());
     if (s.time() >= next_check) {
       next_check += 1e-6;
       hist.push_back(measure(s, T, h, m_imp));
@@ -265,8 +233,7 @@ int run(const Target& target_mat, const options& o, const hvi::io::json_object& 
     }
   }
   prog.finish(s.steps(), s.time());
-  if (o.checkpoint_every > 0 && last_checkpoint != s.steps()) checkpoint();  // the step where the run stopped
-  if (!o.final_state.empty()) write_state(o.final_state);
+  ck.at_end(s.steps());
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   const auto m = measure(s, T, h, m_imp);
   if (!o.csv.empty()) io::write_snapshot_csv(o.csv, s);
@@ -308,26 +275,12 @@ int main(int argc, char** argv) {
                "freeze particles whose time step falls below --dt-min and go on (accounted in the report)");
   app.add_option("--set", o.sets, "override a target-card constant, NAME=VALUE (material_cards keys, SI), repeatable");
   app.add_option("--csv", o.csv, "write the final particle state as CSV");
-  app.add_option("--checkpoint-every", o.checkpoint_every, "write a restart file every N steps (and at the last step)");
-  app.add_option("--checkpoint-dir", o.checkpoint_dir, "directory of the restart files (checkpoint_<step>.bin)");
-  app.add_option("--restart", o.restart, "continue the run stored in this restart file (scene and state come from it)");
-  app.add_option("--end-step", o.end_step, "stop after this step");
-  app.add_option("--final-state", o.final_state, "write the full final state (deterministic binary) to this file");
+  o.ck.add_to(app);
   app.add_flag("--json", o.json, "print one JSON object on stdout");
   app.add_flag("--quiet", o.quiet, "no progress on stderr");
   return hvi_examples::run_program(app, argc, argv, [&] {
-    if (!o.restart.empty()) {
-      std::ifstream in(o.restart, std::ios::binary);
-      if (!in) throw hvi::parameter_error("restart", "parameter restart = '" + o.restart + "': cannot open the file");
-      std::string line;
-      std::getline(in, line);
-      o.parse_scene_line(line);
-    }
-    hvi::require_in("", "checkpoint-every", static_cast<double>(o.checkpoint_every), 0.0, 1e12);
-    hvi::require_in("", "end-step", static_cast<double>(o.end_step), 0.0, 1e12);
-    if (o.checkpoint_every > 0 && o.checkpoint_dir.empty())
-      throw hvi::parameter_error("checkpoint-dir", "parameter checkpoint-dir is required with --checkpoint-every");
-    if (!o.checkpoint_dir.empty()) std::filesystem::create_directories(o.checkpoint_dir);
+    if (!o.ck.restart.empty()) o.read_scene();
+    o.ck.validate();
     hvi::require_in("", "velocity", o.velocity, 100.0, 12000.0);
     hvi::require_in("", "thickness", o.thickness_mm, 0.5, 100.0);
     hvi::require_in("", "radius", o.radius_mm, 5.0, 200.0);

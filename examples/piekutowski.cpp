@@ -16,13 +16,11 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 
 #include "common.hpp"
 #include "hvi/boundary/fixed_velocity.hpp"
-#include "hvi/io/atomic_file.hpp"
 #include "hvi/io/json.hpp"
 #include "hvi/io/progress.hpp"
 #include "hvi/io/snapshot.hpp"
@@ -38,8 +36,8 @@ struct options {
   double thickness_mm = 0.8, velocity = 6680.0, h_mm = 0.15, plate_radius_mm = 40.0, time_us = 0.0;
   std::string geometry = "axisymmetric";
   // Run control and output (taken from the command line, also on restart).
-  std::string csv, snapshot_dir, checkpoint_dir, restart, final_state;
-  long checkpoint_every = 0, end_step = 0;
+  std::string csv, snapshot_dir;
+  hvi_examples::checkpoint_options ck;
   bool json = false, quiet = false;
 
   /// The scene part as the checkpoint's first line.
@@ -50,23 +48,19 @@ struct options {
       << " plate_radius_mm=" << plate_radius_mm << " time_us=" << time_us << " geometry=" << geometry << "\n";
     return s.str();
   }
-  /// Reads the scene part back from a checkpoint's first line.
-  void parse_scene_line(const std::string& line) {
-    std::istringstream s(line);
-    std::string tag, kv;
-    s >> tag;
-    if (tag != "hvi-piekutowski-checkpoint")
-      throw hvi::parameter_error("restart", "parameter restart = '" + restart + "' is not a piekutowski checkpoint");
-    while (s >> kv) {
-      const auto eq = kv.find('=');
-      const std::string k = kv.substr(0, eq), v = kv.substr(eq + 1);
-      if (k == "thickness_mm") thickness_mm = std::stod(v);
-      else if (k == "velocity") velocity = std::stod(v);
-      else if (k == "h_mm") h_mm = std::stod(v);
-      else if (k == "plate_radius_mm") plate_radius_mm = std::stod(v);
-      else if (k == "time_us") time_us = std::stod(v);
-      else if (k == "geometry") geometry = v;
-    }
+  /// Reads the scene part back from the first line of the checkpoint.
+  void read_scene() {
+    hvi_examples::read_restart_scene(ck.restart, "hvi-piekutowski-checkpoint", "a piekutowski checkpoint",
+                                     [&](const std::string& k, const std::string& v) {
+                                       if (k == "thickness_mm") thickness_mm = std::stod(v);
+                                       else if (k == "velocity") velocity = std::stod(v);
+                                       else if (k == "h_mm") h_mm = std::stod(v);
+                                       else if (k == "plate_radius_mm") plate_radius_mm = std::stod(v);
+                                       else if (k == "time_us") time_us = std::stod(v);
+                                       else if (k == "geometry") geometry = v;
+                                       else return false;
+                                       return true;
+                                     });
   }
 };
 
@@ -126,34 +120,15 @@ int run(const options& o) {
     return d;
   };
   // Restart: the state of a checkpoint replaces the freshly built one.
-  if (!o.restart.empty()) {
-    std::ifstream in(o.restart, std::ios::binary);
-    std::string line;
-    std::getline(in, line);
-    s.load(in);
-  }
-  auto write_state = [&](const std::filesystem::path& path) {
-    io::write_atomically(path, [&](std::ostream& out) {
-      out << o.scene_line();
-      s.save(out);
-    });
-  };
-  auto checkpoint = [&] {
-    char name[64];
-    std::snprintf(name, sizeof name, "checkpoint_%08ld.bin", s.steps());
-    write_state(std::filesystem::path(o.checkpoint_dir) / name);
-  };
+  if (!o.ck.restart.empty()) hvi_examples::load_restart_state(o.ck.restart, [&](std::istream& in) { s.load(in); });
+  hvi_examples::checkpointer ck(o.ck, o.scene_line(), [&](std::ostream& out) { s.save(out); });
   const double energy0 = s.sum().energy();
-  long last_checkpoint = -1;
   bool completed = false;
   while (true) {
-    if (o.end_step > 0 && s.steps() >= o.end_step) break;
+    if (ck.should_stop(s.steps())) break;
     s.step();
     prog.update(s.steps(), s.time(), s.last_dt());
-    if (o.checkpoint_every > 0 && s.steps() % o.checkpoint_every == 0) {
-      checkpoint();
-      last_checkpoint = s.steps();
-    }
+    ck.after_step(s.steps());
     if (!until_front && s.time() >= t_end) {
       completed = true;
       break;
@@ -169,8 +144,7 @@ int run(const options& o) {
     if (until_front && s.time() > t_guard) throw run_error("the debris cloud did not travel 40 mm within " + std::to_string(t_guard) + " s");
   }
   prog.finish(s.steps(), s.time());
-  if (o.checkpoint_every > 0 && last_checkpoint != s.steps()) checkpoint();  // the step where the run stopped
-  if (!o.final_state.empty()) write_state(o.final_state);
+  ck.at_end(s.steps());
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   const auto f = measure::measure_debris_features(debris(), 3.0 * h);
   if (!o.csv.empty()) io::write_snapshot_csv(o.csv, s);
@@ -213,26 +187,12 @@ int main(int argc, char** argv) {
   app.add_option("--time", o.time_us, "snapshot time after impact [us] (default: see the program's header)");
   app.add_option("--csv", o.csv, "write the final particle state as CSV");
   app.add_option("--snapshot-dir", o.snapshot_dir, "write the final state as ParaView .vtp into this directory");
-  app.add_option("--checkpoint-every", o.checkpoint_every, "write a restart file every N steps (and at the last step)");
-  app.add_option("--checkpoint-dir", o.checkpoint_dir, "directory of the restart files (checkpoint_<step>.bin)");
-  app.add_option("--restart", o.restart, "continue the run stored in this restart file (scene and state come from it)");
-  app.add_option("--end-step", o.end_step, "stop after this step");
-  app.add_option("--final-state", o.final_state, "write the full final state (deterministic binary) to this file");
+  o.ck.add_to(app);
   app.add_flag("--json", o.json, "print one JSON object on stdout");
   app.add_flag("--quiet", o.quiet, "no progress on stderr");
   return hvi_examples::run_program(app, argc, argv, [&] {
-    if (!o.restart.empty()) {
-      std::ifstream in(o.restart, std::ios::binary);
-      if (!in) throw hvi::parameter_error("restart", "parameter restart = '" + o.restart + "': cannot open the file");
-      std::string line;
-      std::getline(in, line);
-      o.parse_scene_line(line);
-    }
-    hvi::require_in("", "checkpoint-every", static_cast<double>(o.checkpoint_every), 0.0, 1e12);
-    hvi::require_in("", "end-step", static_cast<double>(o.end_step), 0.0, 1e12);
-    if (o.checkpoint_every > 0 && o.checkpoint_dir.empty())
-      throw hvi::parameter_error("checkpoint-dir", "parameter checkpoint-dir is required with --checkpoint-every");
-    if (!o.checkpoint_dir.empty()) std::filesystem::create_directories(o.checkpoint_dir);
+    if (!o.ck.restart.empty()) o.read_scene();
+    o.ck.validate();
     hvi::require_in("", "thickness", o.thickness_mm, 0.01, 100.0);
     hvi::require_in("", "velocity", o.velocity, 1.0, 20000.0);
     hvi::require_in("", "h", o.h_mm, 0.005, 5.0);

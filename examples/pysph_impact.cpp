@@ -54,11 +54,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -67,7 +65,6 @@
 #endif
 
 #include "common.hpp"
-#include "hvi/io/atomic_file.hpp"
 #include "hvi/io/binary.hpp"
 #include "hvi/io/json.hpp"
 #include "hvi/kernel/gaussian.hpp"
@@ -85,8 +82,8 @@ struct options {
   std::string materials = "von-mises";
   // Run control and output (from the command line, also on restart).
   int threads = 0;
-  std::string positions, checkpoint_dir, restart, final_state;
-  long checkpoint_every = 0, end_step = 0;
+  std::string positions;
+  hvi_examples::checkpoint_options ck;
   bool json = false;
 
   /// The scene part as a restart file's first line.
@@ -95,26 +92,15 @@ struct options {
     s << "hvi-pysph-impact-checkpoint steps=" << steps << " materials=" << materials << "\n";
     return s.str();
   }
-  /// Reads the scene part back from a restart file's first line.
-  void parse_scene_line(const std::string& line) {
-    std::istringstream s(line);
-    std::string tag, kv;
-    s >> tag;
-    if (tag != "hvi-pysph-impact-checkpoint")
-      throw parameter_error("restart", "parameter restart = '" + restart + "' is not a pysph_impact restart file");
-    try {
-      while (s >> kv) {
-        const auto eq = kv.find('=');
-        if (eq == std::string::npos) throw std::invalid_argument(kv);
-        const std::string k = kv.substr(0, eq), v = kv.substr(eq + 1);
-        if (k == "steps") steps = std::stol(v);
-        else if (k == "materials" && (v == "von-mises" || v == "cards")) materials = v;
-        else throw std::invalid_argument(kv);
-      }
-    } catch (const std::exception& e) {
-      throw parameter_error("restart", "parameter restart = '" + restart + "': unreadable scene item '" +
-                                           std::string(e.what()) + "'");
-    }
+  /// Reads the scene part back from the first line of the restart file.
+  void read_scene() {
+    hvi_examples::read_restart_scene(ck.restart, "hvi-pysph-impact-checkpoint", "a pysph_impact restart file",
+                                     [&](const std::string& k, const std::string& v) {
+                                       if (k == "steps") steps = std::stol(v);
+                                       else if (k == "materials" && (v == "von-mises" || v == "cards")) materials = v;
+                                       else return false;
+                                       return true;
+                                     });
   }
 };
 
@@ -221,53 +207,28 @@ int run(const options& o, const MS& steel, const MA& aluminium) {
   // The CFL-exceeded steps of the run before the restart (not in solver::save).
   std::int64_t cfl_before = 0;
   // Restart files: the scene line, this loop's own state, then the solver's state.
-  auto put_run_state = [&](std::ostream& out) {
-    io::bin::put(out, e0);
-    io::bin::put<std::int64_t>(out, cfl_before + s.cfl_exceeded());
-    s.save(out);
-  };
-  if (!o.restart.empty()) {
-    std::ifstream in(o.restart, std::ios::binary);
-    std::string line;
-    std::getline(in, line);
-    try {
+  if (!o.ck.restart.empty())
+    hvi_examples::load_restart_state(o.ck.restart, [&](std::istream& in) {
       io::bin::get(in, e0);
       io::bin::get(in, cfl_before);
       s.load(in);
-      if (in.peek() != std::char_traits<char>::eof()) throw std::runtime_error("checkpoint: trailing bytes");
-    } catch (const std::exception& e) {
-      throw parameter_error("restart", "parameter restart = '" + o.restart + "': " + e.what());
-    }
-  }
-  auto write_state = [&](const std::filesystem::path& path) {
-    io::write_atomically(path, [&](std::ostream& out) {
-      out << o.scene_line();
-      put_run_state(out);
     });
-  };
-  double io_s = 0.0;  // wall time spent writing restart files inside the loop
-  auto checkpoint = [&] {
-    const auto t0 = std::chrono::steady_clock::now();
-    char name[64];
-    std::snprintf(name, sizeof name, "checkpoint_%08ld.bin", s.steps());
-    write_state(std::filesystem::path(o.checkpoint_dir) / name);
-    io_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  };
+  hvi_examples::checkpointer ck(o.ck, o.scene_line(), [&](std::ostream& out) {
+    io::bin::put(out, e0);
+    io::bin::put<std::int64_t>(out, cfl_before + s.cfl_exceeded());
+    s.save(out);
+  });
   const long steps0 = s.steps();
-  long last_checkpoint = -1;
 
   const auto wall0 = std::chrono::steady_clock::now();
   while (s.steps() < o.steps) {
-    if (o.end_step > 0 && s.steps() >= o.end_step) break;
+    if (ck.should_stop(s.steps())) break;
     s.step();
-    if (o.checkpoint_every > 0 && s.steps() % o.checkpoint_every == 0) {
-      checkpoint();
-      last_checkpoint = s.steps();
-    }
+    ck.after_step(s.steps());
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() - io_s;
-  if (o.checkpoint_every > 0 && last_checkpoint != s.steps()) checkpoint();  // the step where the run stopped
-  if (!o.final_state.empty()) write_state(o.final_state);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() - ck.seconds_writing();
+  ck.at_end(s.steps());
 
   const double e1 = s.sum().energy();
 #ifdef _OPENMP
@@ -318,26 +279,12 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::IsMember({"von-mises", "cards"}));
   app.add_option("--positions", o.positions, "write the initial particle positions (CSV, 17 digits) to this file");
-  app.add_option("--checkpoint-every", o.checkpoint_every, "write a restart file every N steps (and at the last step)");
-  app.add_option("--checkpoint-dir", o.checkpoint_dir, "directory of the restart files (checkpoint_<step>.bin)");
-  app.add_option("--restart", o.restart, "continue the run stored in this restart file (scene and state come from it)");
-  app.add_option("--end-step", o.end_step, "stop after this step");
-  app.add_option("--final-state", o.final_state, "write the full final state (deterministic binary) to this file");
+  o.ck.add_to(app);
   app.add_flag("--json", o.json, "print one JSON object on stdout");
   return hvi_examples::run_program(app, argc, argv, [&] {
-    if (!o.restart.empty()) {
-      std::ifstream in(o.restart, std::ios::binary);
-      if (!in) throw hvi::parameter_error("restart", "parameter restart = '" + o.restart + "': cannot open the file");
-      std::string line;
-      std::getline(in, line);
-      o.parse_scene_line(line);
-    }
+    if (!o.ck.restart.empty()) o.read_scene();
     hvi::require_in("", "steps", static_cast<double>(o.steps), 0.0, 1e9);
-    hvi::require_in("", "checkpoint-every", static_cast<double>(o.checkpoint_every), 0.0, 1e12);
-    hvi::require_in("", "end-step", static_cast<double>(o.end_step), 0.0, 1e12);
-    if (o.checkpoint_every > 0 && o.checkpoint_dir.empty())
-      throw hvi::parameter_error("checkpoint-dir", "parameter checkpoint-dir is required with --checkpoint-every");
-    if (!o.checkpoint_dir.empty()) std::filesystem::create_directories(o.checkpoint_dir);
+    o.ck.validate();
 #ifdef _OPENMP
     if (o.threads > 0) omp_set_num_threads(o.threads);
 #endif

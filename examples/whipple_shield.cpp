@@ -376,15 +376,21 @@ int run(const Stuffing& stuffing_mat, const whipple::options& o) {
     std::ifstream in(o.restart, std::ios::binary);
     whipple::read_checkpoint_scene(in, o.restart);
     namespace b = io::bin;
-    b::get(in, energy0);
-    b::get(in, next_snap);
-    b::get(in, next_record);
-    b::get_vec(in, hist_t);
-    for (std::size_t l = 0; l < 3; ++l) {
-      b::get_vec(in, hist_px[l]);
-      b::get_vec(in, hist_detached[l]);
+    try {
+      b::get(in, energy0);
+      b::get(in, next_snap);
+      b::get(in, next_record);
+      b::get_vec(in, hist_t);
+      for (std::size_t l = 0; l < 3; ++l) {
+        b::get_vec(in, hist_px[l]);
+        b::get_vec(in, hist_detached[l]);
+      }
+      s.load(in);
+    } catch (const std::exception& e) {
+      throw parameter_error("restart", "parameter restart = '" + o.restart + "': " + e.what());
     }
-    s.load(in);
+    if (in.peek() != std::char_traits<char>::eof())
+      throw parameter_error("restart", "parameter restart = '" + o.restart + "': trailing bytes after the state");
   }
   auto write_state = [&](const std::filesystem::path& path) {
     io::write_atomically(path, [&](std::ostream& out) {

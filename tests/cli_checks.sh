@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Command-line checks of the example programs (run by .ci/run after the build):
-# bad input exits 1 naming the parameter; restarted piekutowski, whipple_shield
-# and lassig runs equal the uninterrupted ones byte for byte; --json prints
-# exactly one JSON line.
+# bad input exits 1 naming the parameter; restarted piekutowski, whipple_shield,
+# lassig, flyer_plate, ifpi and pysph_impact runs equal the uninterrupted ones
+# byte for byte; a restart file cut after its first line exits 1 naming
+# restart; --json prints exactly one JSON line.
 set -u
 bin=${1:-build/examples}
 fail=0
@@ -39,7 +40,7 @@ expect_exit 1 "parameter diameter" "$bin/whipple_shield" --scene "$tmp/range.tom
 expect_exit 1 "parameter stuffing" "$bin/whipple_shield" --scene "$tmp/card.toml"
 expect_exit 1 "scene" "$bin/whipple_shield" --scene "$tmp/missing.toml"
 printf '# a scene\ndiameter = 5.0\nvelocity = 7000\nend-time = 0.05\n' >"$tmp/ok.toml"
-out=$("$bin/whipple_shield" --scene "$tmp/ok.toml" --velocity 5000 --json --quiet 2>/dev/null)
+out=$("$bin/whipple_shield" --scene "$tmp/ok.toml" --velocity 5000 --snapshot-dir "$tmp/snaps" --json --quiet 2>/dev/null)
 if [ "$(printf '%s\n' "$out" | wc -l)" -eq 1 ] && printf '%s' "$out" | /usr/bin/python3 -c '
 import json, sys
 o = json.load(sys.stdin)
@@ -78,13 +79,15 @@ if cmp -s "$tmp/A" "$tmp/B" && ! cmp -s "$tmp/A" "$tmp/D/checkpoint_00000100.bin
 else
   echo "FAIL: restarted piekutowski state differs from the uninterrupted run"; fail=$((fail + 1))
 fi
+head -n 1 "$tmp/A" >"$tmp/first_line.bin"
+expect_exit 1 "parameter restart = .*unexpected end of file" "$bin/piekutowski" --restart "$tmp/first_line.bin"
 rm -rf "$tmp"
 
 # The same for whipple_shield (material-point stuffing, frozen particles, its own histories), KFRP scene.
 tmp=$(mktemp -d)
-"$bin/whipple_shield" --stuffing KFRP --end-step 200 --final-state "$tmp/A" --quiet >/dev/null
-"$bin/whipple_shield" --stuffing KFRP --end-step 100 --checkpoint-every 100 --checkpoint-dir "$tmp/D" --quiet >/dev/null
-"$bin/whipple_shield" --restart "$tmp/D/checkpoint_00000100.bin" --end-step 200 --final-state "$tmp/B" --quiet >/dev/null
+"$bin/whipple_shield" --stuffing KFRP --end-step 200 --final-state "$tmp/A" --snapshot-dir "$tmp/snaps" --quiet >/dev/null
+"$bin/whipple_shield" --stuffing KFRP --end-step 100 --checkpoint-every 100 --checkpoint-dir "$tmp/D" --snapshot-dir "$tmp/snaps" --quiet >/dev/null
+"$bin/whipple_shield" --restart "$tmp/D/checkpoint_00000100.bin" --end-step 200 --final-state "$tmp/B" --snapshot-dir "$tmp/snaps" --quiet >/dev/null
 if cmp -s "$tmp/A" "$tmp/B" && ! cmp -s "$tmp/A" "$tmp/D/checkpoint_00000100.bin" && grep -aq 'stuffing = "KFRP"' "$tmp/B"; then
   pass=$((pass + 1))
 else
@@ -101,10 +104,14 @@ else
   echo "FAIL: restarted lassig state differs from the uninterrupted run"; fail=$((fail + 1))
 fi
 expect_exit 1 "parameter restart" "$bin/lassig" --restart "$tmp/A"
+head -n 1 "$tmp/LA" >"$tmp/lassig_first_line.bin"
+expect_exit 1 "parameter restart = .*unexpected end of file" "$bin/lassig" --restart "$tmp/lassig_first_line.bin"
 head -c 100 "$tmp/A" >"$tmp/truncated.bin"
 expect_exit 1 "parameter restart" "$bin/whipple_shield" --restart "$tmp/truncated.bin"
 printf 'not a checkpoint\n' >"$tmp/junk.bin"
 expect_exit 1 "parameter restart" "$bin/whipple_shield" --restart "$tmp/junk.bin"
+head -c 600 "$tmp/A" >"$tmp/cut_state.bin"   # the scene text whole, the binary state cut
+expect_exit 1 "parameter restart" "$bin/whipple_shield" --restart "$tmp/cut_state.bin"
 expect_exit 1 "parameter checkpoint-dir" "$bin/whipple_shield" --checkpoint-every 10
 rm -rf "$tmp"
 
@@ -154,6 +161,10 @@ fi
 expect_exit 1 "parameter restart" "$bin/flyer_plate" --restart "$tmp/IA"
 expect_exit 1 "parameter restart" "$bin/ifpi" --restart "$tmp/FA"
 expect_exit 1 "parameter restart" "$bin/pysph_impact" --restart "$tmp/IA"
+for p in flyer_plate:FA ifpi:IA pysph_impact:PA; do  # restart files cut after their first line
+  head -n 1 "$tmp/${p#*:}" >"$tmp/first_line.bin"
+  expect_exit 1 "parameter restart = .*unexpected end of file" "$bin/${p%%:*}" --restart "$tmp/first_line.bin"
+done
 rm -rf "$tmp"
 echo "cli: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]
