@@ -161,7 +161,11 @@ enum class energy_form { per_particle, symmetric };
 ///    on the particle lattice near the axis that holds to a few per cent
 ///    only: a uniformly compressed cylinder (tests/test_axisymmetric.cpp)
 ///    then drifts 0.36 k dx in radial velocity near the axis (area_mass:
-///    < 0.05) and its density by 3% (< 1%). A consistent form needs the
+///    < 0.05) and its density by 3% (< 1%). (Tried and dropped: the
+///    hoop terms' 1/r replaced by the discrete g_r/rho, g_r = sum_j m_j
+///    (r_j/r_i - 1) d_r W_ij, so that a uniform pressure acts as in planar
+///    SPH: the cylinder still drifted 0.31 k dx and 2.7%, and the Whipple
+///    shield's DM2 stuffing reached an invalid density at 30 us.) A consistent form needs the
 ///    density summation and the variational terms of Garcia-Senz, Relano,
 ///    Cabezon & Bravo 2009 (MNRAS 392:346); not done yet.
 enum class axisymmetric_form { conservative, area_mass };
