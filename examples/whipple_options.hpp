@@ -19,6 +19,7 @@
 #include <sstream>
 #include <string>
 
+#include "common.hpp"
 #include "hvi/core/error.hpp"
 
 namespace whipple {
@@ -35,8 +36,7 @@ struct options {
   double end_time_us = 150.0, dt_min_fraction = 0.3;
   bool json = false, quiet = false, no_freeze = false;
   // Run control (from the command line, also on restart; not part of the scene).
-  std::string checkpoint_dir, restart, final_state;
-  long checkpoint_every = 0, end_step = 0;
+  hvi_examples::checkpoint_options ck;  ///< --checkpoint-every/-dir, --restart, --end-step, --final-state
   /// The --stuffing-thickness option (its default depends on --stuffing).
   CLI::Option* stuffing_thickness_option = nullptr;
 };
@@ -85,13 +85,7 @@ inline void add_options(CLI::App& app, options& o) {
   app.add_flag("--no-freeze", o.no_freeze, "stop the run (exit 2) instead of freezing particles below --dt-min");
   app.add_flag("--json", o.json, "print one JSON object on stdout");
   app.add_flag("--quiet", o.quiet, "no progress on stderr");
-  app.add_option("--checkpoint-every", o.checkpoint_every,
-                 "write a restart file every N steps (and at the step where the run stops)");
-  app.add_option("--checkpoint-dir", o.checkpoint_dir, "directory of the restart files (checkpoint_<step>.bin)");
-  app.add_option("--restart", o.restart,
-                 "continue the run stored in this restart file (scene, state and histories come from it)");
-  app.add_option("--end-step", o.end_step, "stop after this step (0: run to --end-time)");
-  app.add_option("--final-state", o.final_state, "write the full final state (deterministic binary) to this file");
+  o.ck.add_to(app);
   app.set_config("--scene", "", "TOML scene file: long option names without dashes as keys (key = value)")
       ->check(CLI::ExistingFile);
   app.allow_config_extras(CLI::config_extras_mode::error);
@@ -134,10 +128,7 @@ inline void validate(options& o) {
     require_in("", "h-wall", o.h_wall_mm, 0.02, o.wall_mm);
     require_in("", "end-time", o.end_time_us, 0.01, 2000.0);
     require_in("", "dt-min-fraction", o.dt_min_fraction, 0.0, 0.9);
-    require_in("", "checkpoint-every", static_cast<double>(o.checkpoint_every), 0.0, 1e12);
-    require_in("", "end-step", static_cast<double>(o.end_step), 0.0, 1e12);
-    if (o.checkpoint_every > 0 && o.checkpoint_dir.empty())
-      throw hvi::parameter_error("checkpoint-dir", "parameter checkpoint-dir is required with --checkpoint-every");
+    o.ck.validate();
 }
 
 /// The scene part of `o` as scene-file text (the options that define the
@@ -173,11 +164,7 @@ inline void read_scene_text(const std::string& text, options& o) {
   f.json = o.json;
   f.quiet = o.quiet;
   f.snapshot_dir = o.snapshot_dir;
-  f.checkpoint_dir = o.checkpoint_dir;
-  f.restart = o.restart;
-  f.final_state = o.final_state;
-  f.checkpoint_every = o.checkpoint_every;
-  f.end_step = o.end_step;
+  f.ck = o.ck;
   f.stuffing_thickness_option = o.stuffing_thickness_option;
   o = f;
 }

@@ -184,7 +184,6 @@
 #include "common.hpp"
 #include "whipple_options.hpp"
 #include "hvi/boundary/fixed_velocity.hpp"
-#include "hvi/io/atomic_file.hpp"
 #include "hvi/io/binary.hpp"
 #include "hvi/io/json.hpp"
 #include "hvi/io/progress.hpp"
@@ -372,9 +371,9 @@ int run(const Stuffing& stuffing_mat, const whipple::options& o) {
     }
     s.save(out);
   };
-  if (!o.restart.empty()) {
-    std::ifstream in(o.restart, std::ios::binary);
-    whipple::read_checkpoint_scene(in, o.restart);
+  if (!o.ck.restart.empty()) {
+    std::ifstream in(o.ck.restart, std::ios::binary);
+    whipple::read_checkpoint_scene(in, o.ck.restart);
     namespace b = io::bin;
     try {
       b::get(in, energy0);
@@ -387,31 +386,19 @@ int run(const Stuffing& stuffing_mat, const whipple::options& o) {
       }
       s.load(in);
     } catch (const std::exception& e) {
-      throw parameter_error("restart", "parameter restart = '" + o.restart + "': " + e.what());
+      throw parameter_error("restart", "parameter restart = '" + o.ck.restart + "': " + e.what());
     }
     if (in.peek() != std::char_traits<char>::eof())
-      throw parameter_error("restart", "parameter restart = '" + o.restart + "': trailing bytes after the state");
+      throw parameter_error("restart", "parameter restart = '" + o.ck.restart + "': trailing bytes after the state");
   }
-  auto write_state = [&](const std::filesystem::path& path) {
-    io::write_atomically(path, [&](std::ostream& out) {
-      const std::string text = whipple::scene_text(o);
-      out << whipple::checkpoint_tag << " " << text.size() << "\n" << text;
-      put_run_state(out);
-    });
-  };
-  auto checkpoint = [&] {
-    char name[64];
-    std::snprintf(name, sizeof name, "checkpoint_%08ld.bin", s.steps());
-    write_state(std::filesystem::path(o.checkpoint_dir) / name);
-  };
-  long last_checkpoint = -1;
+  // The header the checkpointer writes first: tag, length, then the multi-line scene text.
+  const std::string text = whipple::scene_text(o);
+  hvi_examples::checkpointer ck(o.ck, std::string(whipple::checkpoint_tag) + " " + std::to_string(text.size()) + "\n" + text,
+                                put_run_state);
   while (s.time() < t_end) {
-    if (o.end_step > 0 && s.steps() >= o.end_step) break;
+    if (ck.should_stop(s.steps())) break;
     s.step();
-    if (o.checkpoint_every > 0 && s.steps() % o.checkpoint_every == 0) {
-      checkpoint();
-      last_checkpoint = s.steps();
-    }
+    ck.after_step(s.steps());
     prog.update(s.steps(), s.time(), s.last_dt());
     if (debug && s.steps() % 500 == 0) {
       const auto lm = s.limit();
@@ -427,8 +414,7 @@ int run(const Stuffing& stuffing_mat, const whipple::options& o) {
     }
   }
   prog.finish(s.steps(), s.time());
-  if (o.checkpoint_every > 0 && last_checkpoint != s.steps()) checkpoint();  // the step where the run stopped
-  if (!o.final_state.empty()) write_state(o.final_state);
+  ck.at_end(s.steps());  // the last restart file and --final-state
   record();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
@@ -497,13 +483,12 @@ int main(int argc, char** argv) {
   whipple::options o;
   whipple::add_options(app, o);
   return hvi_examples::run_program(app, argc, argv, [&] {
-    if (!o.restart.empty()) {
-      std::ifstream in(o.restart, std::ios::binary);
-      if (!in) throw hvi::parameter_error("restart", "parameter restart = '" + o.restart + "': cannot open the file");
-      whipple::read_scene_text(whipple::read_checkpoint_scene(in, o.restart), o);
+    if (!o.ck.restart.empty()) {
+      std::ifstream in(o.ck.restart, std::ios::binary);
+      if (!in) throw hvi::parameter_error("restart", "parameter restart = '" + o.ck.restart + "': cannot open the file");
+      whipple::read_scene_text(whipple::read_checkpoint_scene(in, o.ck.restart), o);
     }
     whipple::validate(o);
-    if (!o.checkpoint_dir.empty()) std::filesystem::create_directories(o.checkpoint_dir);
     if (o.stuffing == "DM1") return run(hvi::cards::dm1(), o);
     if (o.stuffing == "KFRP") return run(hvi::cards::kfrp(), o);
     return run(hvi::cards::dm2(), o);

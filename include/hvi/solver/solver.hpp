@@ -1232,20 +1232,6 @@ class solver {
         if constexpr (devB) SgW += mjw * (bb.Sr2[j].template topLeftCorner<D, D>() * gW);
         acc.a += SgW - (cw + 0.5 * (mj + mjw) * Pi) * gW;
         acc.de += (cw + mj * Pi) * vgW - vij.dot(SgW);
-        if constexpr (devA || devB) {
-          if (art) {
-            const real f = kernel_type::template W<D>(r / hij, 1.0) * inv_Wdp;
-            real fn = 1.0;
-            for (int q = 0; q < opt_.artificial_stress_n; ++q) fn *= f;
-            mat<D> Rij = mj * R_i;
-            if (Rb) Rij += mjw * Rb[j];
-            const vec<D> RgW = fn * (Rij * gW);
-            const real w = vij.dot(RgW);
-            acc.a += RgW;
-            acc.de -= w;
-            acc.de_visc -= w;
-          }
-        }
       } else if constexpr (devA || devB) {
         // Deviatoric part of (sigma_i/rho_i^2 + sigma_j/rho_j^2) grad W.
         mat<D> Sij = Si_r2;
@@ -1258,19 +1244,23 @@ class solver {
         acc.de += mj * coef * vgW;
       }
       if constexpr (devA || devB) {
-        if (art && !(hoop && weighted)) {
+        if (art) {
           // + f^n (R_i + R_j) grad W, f = W(r, h_ij)/W(dp, h_ij) = W(r/h_ij, 1)/W(dp/h_ij, 1);
-          // its work as the viscous term's (both energy forms).
+          // its work as the viscous term's (both energy forms). In the
+          // axisymmetric conservative form the masses weight each side
+          // (m_j R_i + mjw R_j), otherwise m_j multiplies the sum.
+          const bool wt = hoop && weighted;
           const real f = kernel_type::template W<D>(r / hij, 1.0) * inv_Wdp;
           real fn = 1.0;
           for (int q = 0; q < opt_.artificial_stress_n; ++q) fn *= f;
-          mat<D> Rij = R_i;
-          if (Rb) Rij += Rb[j];
+          mat<D> Rij = wt ? mat<D>(mj * R_i) : R_i;
+          if (Rb) Rij += wt ? mat<D>(mjw * Rb[j]) : Rb[j];
+          const real mass = wt ? 1.0 : mj;
           const vec<D> RgW = fn * (Rij * gW);
           const real w = vij.dot(RgW);
-          acc.a += mj * RgW;
-          acc.de -= mj * w;
-          acc.de_visc -= mj * w;
+          acc.a += mass * RgW;
+          acc.de -= mass * w;
+          acc.de_visc -= mass * w;
         }
       }
       if constexpr (devA) acc.L -= Vj * vij * gW.transpose();
