@@ -8,10 +8,12 @@
 #   bench/pysph_compare.sh            # one PySPH run, one hvi run
 #   RUNS=2 bench/pysph_compare.sh     # alternate PySPH, hvi twice
 #
-# Each run also times a copy of the example without its artificial stress
-# (hvi has none): the two MonaghanArtificialStress equations removed and
-# wdeltap = -1, which switches the term off in MomentumEquationWithStress.
-# That gives the like-for-like ratio; NO_ART_STRESS=0 skips it.
+# hvi runs the example's artificial stress (eps 0.3, n 4) with its symmetric
+# pair loop (the default of pysph_impact); each run also times hvi's gather
+# pair loop, and a copy of the example without its artificial stress (the
+# two MonaghanArtificialStress equations removed and wdeltap = -1, which
+# switches the term off in MomentumEquationWithStress) against hvi with
+# --artificial-stress 0; NO_ART_STRESS=0 skips that pair.
 #
 # Environment: THREADS (2), RUNS (1), NO_ART_STRESS (1), BUILD
 # (<repo>/build-pysph), PYTHON (/usr/bin/python3, which must import pysph:
@@ -115,7 +117,7 @@ EOF
 best_p=""; best_h=""
 for k in $(seq 1 "$RUNS"); do
   read -r p_s p_steps p_evals p_n < <(run_pysph "$k" "$IMPACT")
-  h_json=$("$HVI" --steps "$STEPS" --threads "$THREADS" --json)
+  h_json=$("$HVI" --steps "$STEPS" --threads "$THREADS" --json)  # symmetric pair loop, artificial stress 0.3
   read -r h_s h_steps h_evals h_n h_rebuilds < <("$PYTHON" -c '
 import json, sys
 j = json.loads(sys.argv[1])
@@ -136,15 +138,24 @@ print(f"run {k}: hvi   {h_s:.3f} s ({h_steps:.0f} steps, {h_evals:.0f} evaluatio
 print(f"run {k}: hvi faster per particle-step: {p_s / h_s:.2f}x; "
       f"per right-hand-side evaluation: {(p_s / p_evals) / (h_s / h_evals):.2f}x")
 EOF
+  # hvi's other pair loop (gather: each pair from both sides), same scene.
+  g_s=$("$HVI" --steps "$STEPS" --threads "$THREADS" --pair-loop gather --json | "$PYTHON" -c 'import json, sys; print(json.load(sys.stdin)["step_wall_s"])')
+  "$PYTHON" -c '
+import sys
+k = sys.argv[1]
+p, g, h = map(float, sys.argv[2:])
+print(f"run {k}: hvi gather pair loop {g:.3f} s ({g / h:.2f}x the symmetric loop): hvi faster per particle-step {p / g:.2f}x")' \
+    "$k" "$p_s" "$g_s" "$h_s"
   if [ "$NO_ART_STRESS" != 0 ]; then
     read -r q_s q_steps q_evals q_n < <(run_pysph "${k}_nas" "$WORK/impact_no_art_stress.py")
+    n_s=$("$HVI" --steps "$STEPS" --threads "$THREADS" --artificial-stress 0 --json | "$PYTHON" -c 'import json, sys; print(json.load(sys.stdin)["step_wall_s"])')
     "$PYTHON" -c '
 import sys
 k = sys.argv[1]
 q, qe, p, h, he = map(float, sys.argv[2:])
-print(f"run {k}: PySPH without artificial stress {q:.3f} s ({100 * (1 - q / p):.0f}% less than with it): "
+print(f"run {k}: without artificial stress in both: PySPH {q:.3f} s ({100 * (1 - q / p):.0f}% less than with it), hvi {h:.3f} s: "
       f"hvi faster per particle-step {q / h:.2f}x, per right-hand-side evaluation {(q / qe) / (h / he):.2f}x")' \
-      "$k" "$q_s" "$q_evals" "$p_s" "$h_s" "$h_evals"
+      "$k" "$q_s" "$q_evals" "$p_s" "$n_s" "$h_evals"
   fi
   best_p=$("$PYTHON" -c 'import sys; a=[float(x) for x in sys.argv[1:] if x]; print(min(a))' $best_p "$p_s")
   best_h=$("$PYTHON" -c 'import sys; a=[float(x) for x in sys.argv[1:] if x]; print(min(a))' $best_h "$h_s")

@@ -20,8 +20,10 @@
 // Numerics, as the example's: Monaghan viscosity alpha = 1.0, beta = 1.5,
 // eta = 0.1 (hvi's av_eps = eta^2 = 0.01, PySPH's EPS = 0.01 h_ij^2), XSPH
 // eps = 0.5, explicit predictor-corrector (PySPH EPEC, hvi midpoint: two
-// right-hand-side evaluations per step). hvi has no artificial stress
-// (Monaghan 2000), which the example uses (eps = 0.3, n = 4).
+// right-hand-side evaluations per step), Monaghan (2000) artificial stress
+// eps = 0.3, n = 4, W(r)/W(dx) (--artificial-stress, 0 switches it off).
+// --pair-loop: symmetric (default, each pair evaluated once) or gather
+// (sph_options::pairs; bench/pysph_compare.sh times both).
 //
 // Materials (--materials):
 //  - von-mises (default): elastic–perfectly plastic von Mises as the
@@ -80,6 +82,8 @@ struct options {
   // Scene (stored in restart files).
   long steps = 200;
   std::string materials = "von-mises";
+  std::string pair_loop = "symmetric";
+  double artificial_stress = 0.3;
   // Run control and output (from the command line, also on restart).
   int threads = 0;
   std::string positions;
@@ -89,7 +93,9 @@ struct options {
   /// The scene part as a restart file's first line.
   std::string scene_line() const {
     std::ostringstream s;
-    s << "hvi-pysph-impact-checkpoint steps=" << steps << " materials=" << materials << "\n";
+    s.precision(17);
+    s << "hvi-pysph-impact-checkpoint steps=" << steps << " materials=" << materials << " pair_loop=" << pair_loop
+      << " artificial_stress=" << artificial_stress << "\n";
     return s.str();
   }
   /// Reads the scene part back from the first line of the restart file.
@@ -98,6 +104,8 @@ struct options {
                                      [&](const std::string& k, const std::string& v) {
                                        if (k == "steps") steps = std::stol(v);
                                        else if (k == "materials" && (v == "von-mises" || v == "cards")) materials = v;
+                                       else if (k == "pair_loop" && (v == "gather" || v == "symmetric")) pair_loop = v;
+                                       else if (k == "artificial_stress") artificial_stress = std::stod(v);
                                        else return false;
                                        return true;
                                      });
@@ -200,6 +208,12 @@ int run(const options& o, const MS& steel, const MA& aluminium) {
   so.av_eps = 0.01; // avisc_eta^2 (PySPH: EPS = 0.01 h_ij^2)
   so.xsph = 0.5;    // xsph_eps
   so.dt_fixed = dt;
+  so.pairs = o.pair_loop == "symmetric" ? pair_loop::symmetric : pair_loop::gather;
+  // The example's MonaghanArtificialStress (eps = 0.3) and the n = 4,
+  // wdeltap = W(dx, h) of its MomentumEquationWithStress: dp = dx = h/1.3.
+  so.artificial_stress = o.artificial_stress;
+  so.artificial_stress_n = 4;
+  so.artificial_stress_spacing = 1.0 / hdx;
   so.variable_h = false;  // the example's UpdateSmoothingLengthFromVolume group is commented out
   // Bodies in the example's order: [plate, projectile].
   solver<policies<geometry::planar_2d, kernel::gaussian>, MA, MS> s(so, std::move(plate), std::move(projectile));
@@ -241,6 +255,8 @@ int run(const options& o, const MS& steel, const MA& aluminium) {
   io::json_object j;
   j.set("program", "pysph_impact")
       .set("materials", o.materials)
+      .set("pair_loop", o.pair_loop)
+      .set("artificial_stress", o.artificial_stress)
       .set("step_wall_s", wall)
       .set("particles", n)
       .set("steps", s.steps())
@@ -278,6 +294,14 @@ int main(int argc, char** argv) {
   app.add_option("--materials", o.materials, "von-mises (the example's strength constants, in Pa) or cards")
       ->capture_default_str()
       ->check(CLI::IsMember({"von-mises", "cards"}));
+  app.add_option("--pair-loop", o.pair_loop,
+                 "symmetric (each pair once) or gather (each pair from both sides; thread-count independent)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"gather", "symmetric"}));
+  app.add_option("--artificial-stress", o.artificial_stress,
+                 "Monaghan artificial stress epsilon (the example's 0.3, n = 4, dp = dx; 0: off)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   app.add_option("--positions", o.positions, "write the initial particle positions (CSV, 17 digits) to this file");
   o.ck.add_to(app);
   app.add_flag("--json", o.json, "print one JSON object on stdout");

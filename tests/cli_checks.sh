@@ -164,14 +164,27 @@ if cmp -s "$tmp/IA" "$tmp/IB" && ! cmp -s "$tmp/IA" "$tmp/ID/checkpoint_00000250
 else
   echo "FAIL: restarted ifpi state or report differs from the uninterrupted run: $ja / $jb"; fail=$((fail + 1))
 fi
-ja=$("$bin/pysph_impact" --end-step 20 --final-state "$tmp/PA" --json 2>/dev/null)
-"$bin/pysph_impact" --end-step 10 --checkpoint-every 10 --checkpoint-dir "$tmp/PD" >/dev/null
+ja=$("$bin/pysph_impact" --pair-loop gather --end-step 20 --final-state "$tmp/PA" --json 2>/dev/null)
+"$bin/pysph_impact" --pair-loop gather --end-step 10 --checkpoint-every 10 --checkpoint-dir "$tmp/PD" >/dev/null
 jb=$("$bin/pysph_impact" --restart "$tmp/PD/checkpoint_00000010.bin" --end-step 20 --final-state "$tmp/PB" --json 2>/dev/null)
 if cmp -s "$tmp/PA" "$tmp/PB" && ! cmp -s "$tmp/PA" "$tmp/PD/checkpoint_00000010.bin" && same_report "$ja" "$jb"; then
   pass=$((pass + 1))
 else
   echo "FAIL: restarted pysph_impact state or report differs from the uninterrupted run: $ja / $jb"; fail=$((fail + 1))
 fi
+# pair_loop::symmetric: the same run twice on two threads is the same bit
+# for bit, and a restart continues it bit for bit (the pair loop is part of
+# the restart file's scene line).
+ja=$(OMP_NUM_THREADS=2 "$bin/pysph_impact" --pair-loop symmetric --end-step 20 --final-state "$tmp/SA" --json 2>/dev/null)
+OMP_NUM_THREADS=2 "$bin/pysph_impact" --pair-loop symmetric --end-step 20 --final-state "$tmp/SA2" >/dev/null 2>&1
+OMP_NUM_THREADS=2 "$bin/pysph_impact" --pair-loop symmetric --end-step 10 --checkpoint-every 10 --checkpoint-dir "$tmp/SD" >/dev/null 2>&1
+jb=$(OMP_NUM_THREADS=2 "$bin/pysph_impact" --restart "$tmp/SD/checkpoint_00000010.bin" --end-step 20 --final-state "$tmp/SB" --json 2>/dev/null)
+if cmp -s "$tmp/SA" "$tmp/SA2" && cmp -s "$tmp/SA" "$tmp/SB" && ! cmp -s "$tmp/SA" "$tmp/PA" && same_report "$ja" "$jb"; then
+  pass=$((pass + 1))
+else
+  echo "FAIL: pysph_impact --pair-loop symmetric is not reproducible on two threads, or its restart differs: $ja / $jb"; fail=$((fail + 1))
+fi
+expect_exit 1 "pair-loop" "$bin/pysph_impact" --pair-loop both
 expect_exit 1 "parameter restart" "$bin/flyer_plate" --restart "$tmp/IA"
 expect_exit 1 "parameter restart" "$bin/ifpi" --restart "$tmp/FA"
 expect_exit 1 "parameter restart" "$bin/pysph_impact" --restart "$tmp/IA"

@@ -748,6 +748,46 @@ TEMPLATE_TEST_CASE("kernel gradient has the right sign and direction", "[kernel]
   verify(measure_sign<3, TestType>());
 }
 
+// evaluate_pair (the solver's pair loop) against W and dWdr/r, on a sweep of
+// r over [0, 1.05 support] h at three h; relative to the kernel's peak W(0)
+// and peak |dW/dr| / (h/2) so that values near the support edge are judged
+// on the kernel's scale.
+template <int D, class K>
+void check_evaluate_pair() {
+  for (const real h : {1e-4, 1.3e-3, 0.7}) {
+    const real W0 = K::template W<D>(0.0, h);
+    real g0 = 0;
+    for (int k = 1; k <= 400; ++k) {
+      const real r = K::support * h * k / 400.0;
+      g0 = std::max(g0, std::abs(K::template dWdr<D>(r, h)) / r);
+    }
+    real worst_W = 0, worst_g = 0;
+    for (int k = 0; k <= 1050; ++k) {
+      const real r = K::support * h * k / 1000.0;
+      const hk::pair_value pv = hk::evaluate_pair<D, K>(r * r, h);
+      const real g = r > 0 ? K::template dWdr<D>(r, h) / r : 0.0;
+      // At the support edge the two may fall on either side of it by rounding.
+      if (std::abs(r - K::support * h) < 1e-12 * h) continue;
+      worst_W = std::max(worst_W, std::abs(pv.W - K::template W<D>(r, h)) / W0);
+      worst_g = std::max(worst_g, std::abs(pv.dWdr_over_r - g) / g0);
+    }
+    INFO(K::name << " D = " << D << " h = " << h << ": W differs by " << worst_W << ", dW/dr / r by " << worst_g);
+    CHECK(worst_W < 1e-14);
+    CHECK(worst_g < 1e-14);
+  }
+  CHECK(hk::evaluate_pair<D, K>(0.0, 1.0).dWdr_over_r == 0.0);
+  CHECK(hk::evaluate_pair<D, K>(K::support * K::support * 1.0001, 1.0).W == 0.0);
+}
+
+TEMPLATE_TEST_CASE("the fused pair evaluation equals W and dW/dr / r", "[kernel]", HVI_ALL_KERNELS) {
+  check_evaluate_pair<1, TestType>();
+  check_evaluate_pair<2, TestType>();
+  check_evaluate_pair<3, TestType>();
+}
+
+static_assert(hk::HasFusedPair<hk::gaussian, 2> && hk::HasFusedPair<hk::cubic_bspline, 3> &&
+              !hk::HasFusedPair<hk::wendland_c2, 2>);
+
 TEST_CASE("kernel names", "[kernel]") {
   CHECK(std::string(hk::cubic_bspline::name) == "cubic_bspline");
   CHECK(std::string(hk::wendland_c2::name) == "wendland_c2");

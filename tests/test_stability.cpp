@@ -470,3 +470,125 @@ TEST_CASE("isolated particles: one launched away from a block is counted once it
   CHECK(sh.v[0][0] > 1000.0);      // measured 1034 m/s
   CHECK(sh.rho[0] < 0.9 * 7850.0); // measured 6540 kg/m^3
 }
+
+namespace {
+// Two bodies (elastic C45 and its hydro form) side by side with pseudo-random
+// velocities, densities, energies and deviatoric stresses, so that every pair
+// term (pressure, deviator, viscosity, XSPH, artificial stress, velocity
+// gradient) is non-zero; `shift` moves them along x (axisymmetric: along z).
+template <int D>
+std::pair<body<D, elastic>, body<D, cards::metal_hydro>> random_pair_scene(double dx) {
+  body<D, elastic> a("a", cards::c45());
+  body<D, cards::metal_hydro> b("b", cards::as_hydro(cards::c45()));
+  vec<D> lo = vec<D>::Zero(), hi = vec<D>::Constant(10 * dx), lo2 = vec<D>::Zero(), hi2 = vec<D>::Constant(10 * dx);
+  lo[0] = 0.0;
+  hi[0] = 6 * dx;
+  lo2[0] = 6 * dx;
+  hi2[0] = 12 * dx;
+  scene::fill_box(a, lo, hi, dx, vec<D>(vec<D>::Zero()), 1.3 * dx);
+  scene::fill_box(b, lo2, hi2, dx, vec<D>(vec<D>::Zero()), 1.3 * dx);
+  lcg u;
+  auto jitter = [&](auto& bd) {
+    for (std::size_t i = 0; i < bd.size(); ++i) {
+      for (int k = 0; k < D; ++k) {
+        bd.v[i][k] = 300.0 * u();
+        bd.x[i][k] += 0.1 * dx * u();
+      }
+      bd.rho[i] *= 1.0 + 0.02 * u();
+      bd.e[i] = 1e4 * (0.5 + u());
+    }
+  };
+  jitter(a);
+  jitter(b);
+  a.S.assign(a.size(), mat3::Zero());  // kept by the solver (body.hpp) when sized
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    mat3 S;
+    S << u(), u(), 0, 0, u(), 0, 0, 0, u();
+    S = 1e8 * (S + S.transpose()).eval();
+    S -= (S.trace() / 3.0) * mat3::Identity();
+    if (D < 3) {
+      // In 2D only the D x D block and S_tt (axisymmetric) carry stress.
+      S(0, 2) = S(2, 0) = S(1, 2) = S(2, 1) = 0.0;
+    }
+    a.S[i] = S;
+  }
+  return {std::move(a), std::move(b)};
+}
+
+template <class G, class Bodies>
+void compare_pair_loops(sph_options o, Bodies make) {
+  auto [a1, b1] = make();
+  auto [a2, b2] = make();
+  o.pairs = pair_loop::gather;
+  solver<policies<G>, elastic, cards::metal_hydro> g(o, std::move(a1), std::move(b1));
+  o.pairs = pair_loop::symmetric;
+  solver<policies<G>, elastic, cards::metal_hydro> s(o, std::move(a2), std::move(b2));
+  g.rates();
+  s.rates();
+  double worst = 0;
+  long compared = 0;
+  auto cmp = [&](const auto& x, const auto& y, double scale) {
+    const double d = (x - y).cwiseAbs().maxCoeff() / scale;
+    worst = std::max(worst, d);
+    ++compared;
+  };
+  auto check_body = [&](const auto& bg, const auto& bs) {
+    REQUIRE(bg.size() == bs.size());
+    double amax = 0, dmax = 0, emax = 0, xmax = 0;
+    for (std::size_t i = 0; i < bg.size(); ++i) {
+      amax = std::max(amax, bg.a[i].norm());
+      dmax = std::max(dmax, std::abs(bg.drho[i]));
+      emax = std::max(emax, std::abs(bg.de[i]));
+      xmax = std::max(xmax, bg.xsph[i].norm());
+    }
+    REQUIRE(amax > 0.0);
+    REQUIRE(dmax > 0.0);
+    REQUIRE(emax > 0.0);
+    for (std::size_t i = 0; i < bg.size(); ++i) {
+      cmp(bg.a[i], bs.a[i], amax);
+      cmp(vec<1>(bg.drho[i]), vec<1>(bs.drho[i]), dmax);
+      cmp(vec<1>(bg.de[i]), vec<1>(bs.de[i]), emax);
+      if (xmax > 0.0) cmp(bg.xsph[i], bs.xsph[i], xmax);
+      CHECK(bg.mu_max[i] == Approx(bs.mu_max[i]).epsilon(1e-12).margin(1e-300));
+      if constexpr (std::remove_cvref_t<decltype(bg)>::has_deviatoric) {
+        double lmax = 0;
+        for (std::size_t k = 0; k < bg.size(); ++k) lmax = std::max(lmax, bg.L[k].cwiseAbs().maxCoeff());
+        cmp(bg.L[i], bs.L[i], lmax);
+      }
+    }
+  };
+  check_body(g.template get<0>(), s.template get<0>());
+  check_body(g.template get<1>(), s.template get<1>());
+  INFO("largest difference between the pair loops, relative to each field's largest value: " << worst << " over "
+                                                                                               << compared << " fields");
+  CHECK(compared > 100);
+  CHECK(worst < 1e-12);  // measured 2e-16 .. 4e-15: rounding only
+}
+}  // namespace
+
+TEST_CASE("the symmetric pair loop gives the gather loop's rates", "[solver][pairs]") {
+  const double dx = 1e-4;
+  sph_options o;
+  o.xsph = 0.5;
+  SECTION("2D planar, artificial stress, a symmetry plane, symmetric energy") {
+    o.artificial_stress = 0.3;
+    o.symmetry = {{1, 0.0}};
+    compare_pair_loops<geometry::planar_2d>(o, [&] { return random_pair_scene<2>(dx); });
+  }
+  SECTION("2D planar, per-particle energy") {
+    o.energy = energy_form::per_particle;
+    compare_pair_loops<geometry::planar_2d>(o, [&] { return random_pair_scene<2>(dx); });
+  }
+  SECTION("3D") {
+    compare_pair_loops<geometry::planar<3>>(o, [&] { return random_pair_scene<3>(2 * dx); });
+  }
+  SECTION("axisymmetric, conservative form, axis ghosts") {
+    o.axisymmetric = axisymmetric_form::conservative;
+    o.artificial_stress = 0.3;
+    compare_pair_loops<geometry::axisymmetric>(o, [&] { return random_pair_scene<2>(dx); });
+  }
+  SECTION("axisymmetric, area-mass form") {
+    o.axisymmetric = axisymmetric_form::area_mass;
+    compare_pair_loops<geometry::axisymmetric>(o, [&] { return random_pair_scene<2>(dx); });
+  }
+}

@@ -9,6 +9,16 @@
 #include <Eigen/Core>
 #include <cstddef>
 
+/// Forces inlining of the small functions of the pair loop (kernel
+/// evaluation, the per-side pair terms), which GCC otherwise leaves as calls
+/// once the loop body is large: measured 20-30% of a 2D step
+/// (bench/PYSPH.md). Expands to nothing on compilers without the attribute.
+#if defined(__GNUC__) || defined(__clang__)
+#define HVI_ALWAYS_INLINE [[gnu::always_inline]] inline
+#else
+#define HVI_ALWAYS_INLINE inline
+#endif
+
 namespace hvi {
 
 /// The floating-point type of every field.

@@ -3,6 +3,7 @@
 /// The M4 cubic B-spline kernel of Monaghan & Lattanzio (1985), the standard
 /// SPH kernel of Autodyn and of most impact codes.
 
+#include <cmath>
 #include <numbers>
 
 #include "hvi/kernel/kernel.hpp"
@@ -58,6 +59,24 @@ struct cubic_bspline {
     const real dw = q < real(1) ? q * (real(-3) + real(2.25) * q)
                                 : real(-0.75) * (real(2) - q) * (real(2) - q);
     return sigma<D>() / detail::ipow<D + 1>(h) * dw;
+  }
+
+  /// W and (dW/dr)/r from the squared distance r2 with one square root and
+  /// one division (kernel.hpp, `evaluate_pair`); (dW/dr)/r = 0 at r = 0.
+  template <int D>
+    requires(D >= 1 && D <= 3)
+  HVI_ALWAYS_INLINE static pair_value pair(real r2, real h) noexcept {
+    const real inv_h = real(1) / h;
+    const real q = std::sqrt(r2) * inv_h;
+    if (q >= support) return {};
+    const real s = sigma<D>() * detail::ipow<D>(inv_h);
+    if (q < real(1)) {
+      // dw/dq / q = -3 + 9/4 q on [0, 1)
+      return {s * (real(1) - q * q * (real(1.5) - real(0.75) * q)),
+              q > real(0) ? s * inv_h * inv_h * (real(-3) + real(2.25) * q) : real(0)};
+    }
+    const real t = real(2) - q;
+    return {s * real(0.25) * t * t * t, s * inv_h * inv_h * real(-0.75) * t * t / q};
   }
 };
 

@@ -83,6 +83,19 @@ struct gaussian {
     const real q = r / h;
     return real(-2) * q * sigma<D>() / detail::ipow<D + 1>(h) * std::exp(-q * q);
   }
+
+  /// W and (dW/dr)/r from the squared distance r2 with one exp and no square
+  /// root: W = sigma_D e^{-q^2}/h^D, (dW/dr)/r = -2 W/h^2 (0 at r = 0, as
+  /// for every kernel), both zero for r2 >= 9 h^2 (kernel.hpp, `evaluate_pair`).
+  template <int D>
+    requires(D >= 1 && D <= 3)
+  HVI_ALWAYS_INLINE static pair_value pair(real r2, real h) noexcept {
+    const real inv_h = real(1) / h;
+    const real q2 = r2 * inv_h * inv_h;
+    if (q2 >= support * support) return {};
+    const real w = sigma<D>() * detail::ipow<D>(inv_h) * std::exp(-q2);
+    return {w, r2 > real(0) ? real(-2) * w * inv_h * inv_h : real(0)};
+  }
 };
 
 }  // namespace hvi::kernel

@@ -24,6 +24,7 @@
 ///  - `dWdr<D>` is the radial derivative dW/dr, non-positive on [0, support*h)
 ///    and zero at r = 0 for every kernel provided here.
 
+#include <cmath>
 #include <concepts>
 
 #include "hvi/core/types.hpp"
@@ -88,6 +89,43 @@ template <int D, class K>
   requires Kernel<K, D>
 [[nodiscard]] inline vec<D> grad_W(const vec<D>& xij, real h) noexcept {
   return grad_W<D, K>(xij, xij.norm(), h);
+}
+
+/// A kernel's value and gradient factor at one pair, from the squared
+/// distance: what the solver's pair loop needs (`evaluate_pair`).
+struct pair_value {
+  /// W(r, h).
+  real W = 0;
+  /// (dW/dr)(r, h) / r, so that grad_i W_ij = dWdr_over_r * x_ij (0 at r = 0
+  /// and outside the support).
+  real dWdr_over_r = 0;
+};
+
+/// Whether kernel K supplies its own fused `pair<D>(r2, h)` returning a
+/// `pair_value` (one evaluation of the shared parts, e.g. a single exp for
+/// the Gaussian and no square root).
+template <class K, int D>
+concept HasFusedPair = requires(real r2, real h) {
+  { K::template pair<D>(r2, h) } -> std::same_as<pair_value>;
+};
+
+/// W and (dW/dr)/r at squared distance r2 (>= 0) and smoothing length h.
+/// Uses the kernel's fused `pair` where it has one, otherwise W and dWdr at
+/// r = sqrt(r2). Both ways give W(r, h) and dWdr(r, h)/r to rounding
+/// (tests/test_kernels.cpp checks every kernel against its W and dWdr);
+/// r2 = 0 gives dWdr_over_r = 0.
+template <int D, class K>
+  requires Kernel<K, D>
+[[nodiscard]] HVI_ALWAYS_INLINE pair_value evaluate_pair(real r2, real h) noexcept {
+  if constexpr (HasFusedPair<K, D>) {
+    return K::template pair<D>(r2, h);
+  } else {
+    const real r = std::sqrt(r2);
+    pair_value out;
+    out.W = K::template W<D>(r, h);
+    out.dWdr_over_r = r > real(0) ? K::template dWdr<D>(r, h) / r : real(0);
+    return out;
+  }
 }
 
 }  // namespace hvi::kernel

@@ -82,6 +82,10 @@
 #include <utility>
 #include <vector>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include "hvi/boundary/none.hpp"
 #include "hvi/core/error.hpp"
 #include "hvi/core/types.hpp"
@@ -199,6 +203,21 @@ enum class energy_form { per_particle, symmetric };
 ///      and the Lassig scene are re-measured with the conservative form.
 enum class axisymmetric_form { conservative, area_mass };
 
+/// How the pair loop visits the pairs.
+///  - gather (default): every particle sums over its own neighbours, so each
+///    pair is evaluated twice, once from each side; the threads never write
+///    to the same particle, and the result does not depend on the thread
+///    count.
+///  - symmetric: every pair of real particles is evaluated once (kernel,
+///    viscosity, the shared products) and its terms are added to both
+///    particles, through one accumulator buffer per thread over all real
+///    particles (memory: threads x particles x (6 + D + D^2) doubles).
+///    Faster (bench/PYSPH.md), and reproducible run to run for a fixed
+///    thread count, but the sums' order, and so their last bits, depend on
+///    the thread count. The same equations: the two loops agree to rounding
+///    (test "the symmetric pair loop gives the gather loop's rates").
+enum class pair_loop { gather, symmetric };
+
 /// Run-time options of the SPH loop, each with its default and meaning.
 struct sph_options {
   real alpha = 1.0;    ///< linear artificial-viscosity coefficient (Monaghan 1992)
@@ -258,6 +277,8 @@ struct sph_options {
   energy_form energy = energy_form::symmetric;
   /// Discretisation of the axisymmetric equations (see axisymmetric_form).
   axisymmetric_form axisymmetric = axisymmetric_form::area_mass;
+  /// How pairs are visited (see pair_loop): `gather` (default) or `symmetric`.
+  pair_loop pairs = pair_loop::gather;
   /// Monaghan's artificial stress against the tensile instability: its
   /// epsilon (0: off, the default; 0.3 is the value of Monaghan 2000 and
   /// Gray, Monaghan & Swift 2001). Applied to the pairs involving a body with
@@ -717,8 +738,12 @@ class solver {
   /// Evaluates all rates (a, drho, de, xsph, mu_max) of the current state.
   void rates() {
     update_neighbours();
-    [&]<std::size_t... A>(std::index_sequence<A...>) { (rates_of<A>(), ...); }
-    (std::make_index_sequence<n_bodies>{});
+    if (opt_.pairs == pair_loop::symmetric) {
+      rates_symmetric();
+    } else {
+      [&]<std::size_t... A>(std::index_sequence<A...>) { (rates_of<A>(), ...); }
+      (std::make_index_sequence<n_bodies>{});
+    }
     for_each_body([&](auto& bd, std::size_t k) { bc_.apply(k, bd); });
     ++rhs_evals_;
   }
@@ -1100,11 +1125,34 @@ class solver {
     }
   }
 
-  // Rates of the particles of body A, summed over neighbours in every body B.
+  // Pair sums of one particle (both pair loops).
+  struct accum {
+    vec<D> a = vec<D>::Zero();
+    vec<D> xsph = vec<D>::Zero();
+    real div = 0;  // sum_j V_j v_ij . grad W
+    real de = 0;   // sum_j m_j coef v_ij . grad W (halved at the end)
+    real de_visc = 0;  // sum_j m_j Pi_ij v_ij . grad W (halved at the end)
+    real mu_max = 0;
+    int n_real = 0;  // axisymmetric: neighbours within the support that are real particles with mass
+    mat<D> L = mat<D>::Zero();  // sum_j V_j (v_j - v_i) (x) grad_i W_ij
+    accum& operator+=(const accum& o) noexcept {
+      a += o.a;
+      xsph += o.xsph;
+      div += o.div;
+      de += o.de;
+      de_visc += o.de_visc;
+      mu_max = std::max(mu_max, o.mu_max);
+      n_real += o.n_real;
+      L += o.L;
+      return *this;
+    }
+  };
+
+  // Rates of the particles of body A, summed over neighbours in every body B
+  // (pair_loop::gather: each pair evaluated from both sides).
   template <std::size_t A>
   void rates_of() {
     auto& ba = std::get<A>(bodies_);
-    using BodyA = std::remove_cvref_t<decltype(ba)>;
     const std::size_t n = ba.size();
     const auto& lists = nb_.lists();
 #pragma omp parallel for schedule(static) if (n >= parallel_threshold)
@@ -1122,46 +1170,124 @@ class solver {
            ...);
       }
       (std::make_index_sequence<n_bodies>{});
-      ba.a[i] = acc.a;
-      ba.drho[i] = ba.rho[i] * acc.div;
-      ba.de[i] = 0.5 * acc.de;
-      // An isolated particle (no real neighbour within its support) is a lump
-      // of debris in free flight: it gets no cylindrical terms (no hoop strain
-      // rate, force or work), since a lone SPH ring near the axis stands for a
-      // fragment, not a hoop (see geometry/axisymmetric.hpp).
-      [[maybe_unused]] const bool isolated = acc.n_real == 0;
-      if constexpr (hoop) if (!isolated) {
-        const real r = radius(ba, i), vr = ba.v[i][1];
-        ba.drho[i] -= ba.rho[i] * vr / r;
-        real sigma_tt = -ba.p[i];
-        if constexpr (BodyA::has_deviatoric) sigma_tt += ba.S[i](2, 2);
-        if (opt_.axisymmetric == axisymmetric_form::conservative) {
-          // The r_j/r_i weighting supplies sigma_rr/(rho r) and sigma_zr/(rho r); what remains of
-          // the cylindrical terms is the hoop force -sigma_tt/(rho r) (radial).
-          ba.a[i][1] -= sigma_tt / (ba.rho[i] * r);
-        } else if constexpr (BodyA::has_deviatoric) {
-          ba.a[i][1] += (ba.S[i](1, 1) - ba.S[i](2, 2)) / (ba.rho[i] * r);
-          // Axial hoop term sigma_zr/(rho r) of (div sigma)_z = d_z s_zz + d_r s_rz + s_rz/r.
-          ba.a[i][0] += ba.S[i](0, 1) / (ba.rho[i] * r);
-        }
-        ba.de[i] += sigma_tt * vr / (ba.rho[i] * r);
+      finish_rates(ba, i, acc);
+    }
+  }
+
+  // pair_loop::symmetric: every pair of real particles is evaluated once,
+  // from its lower global index, and its terms are added to both particles:
+  // the lower one's in a local accumulator, the higher one's in the calling
+  // thread's buffer (one buffer of accum per thread over all real
+  // particles, summed in thread order afterwards, so the result is the same
+  // run to run for a fixed thread count). Pairs with mirror ghosts stay
+  // one-sided (the ghosts' own sums are never needed).
+  void rates_symmetric() {
+    const std::size_t N = offsets_[n_bodies];
+    int T = 1;
+#ifdef _OPENMP
+    if (N >= parallel_threshold) T = omp_get_max_threads();
+#endif
+    if (sym_buf_.size() != static_cast<std::size_t>(T)) sym_buf_.assign(static_cast<std::size_t>(T), {});
+    const auto& lists = nb_.lists();
+#pragma omp parallel num_threads(T)
+    {
+      int t = 0;
+#ifdef _OPENMP
+      t = omp_get_thread_num();
+#endif
+      auto& buf = sym_buf_[static_cast<std::size_t>(t)];
+      buf.assign(N, accum{});
+      [&]<std::size_t... A>(std::index_sequence<A...>) {
+        (sym_rows_of<A>(lists, buf), ...);
       }
-      ba.xsph[i] = opt_.xsph * acc.xsph;
-      ba.mu_max[i] = acc.mu_max;
-      if constexpr (BodyA::has_deviatoric) {
-        ba.L[i].setZero();
-        ba.L[i].template topLeftCorner<D, D>() = acc.L;
-        if constexpr (hoop) ba.L[i](2, 2) = isolated ? 0.0 : ba.v[i][1] / radius(ba, i);
+      (std::make_index_sequence<n_bodies>{});
+    }
+    [&]<std::size_t... A>(std::index_sequence<A...>) { (sym_finish_of<A>(T), ...); }
+    (std::make_index_sequence<n_bodies>{});
+  }
+
+  // The rows of body A in the symmetric pair loop (called inside the
+  // parallel region of rates_symmetric: the loop is shared among its threads).
+  template <std::size_t A>
+  void sym_rows_of(const neighbour::csr_list& lists, std::vector<accum>& buf) {
+    auto& ba = std::get<A>(bodies_);
+    const std::size_t n = ba.size();
+#pragma omp for schedule(static) nowait
+    for (std::size_t i = 0; i < n; ++i) {
+      accum acc;
+      const std::size_t gi = offsets_[A] + i;
+      const auto nbrs = lists[gi];
+      const mat<D>* Ri = art_of<A>(art_R_, i);
+      [&]<std::size_t... B>(std::index_sequence<B...>) {
+        (pair_sym<A, B>(ba, i, gi, std::get<B>(bodies_), nbrs, acc, buf, Ri, art_of<B>(art_R_, 0)), ...);
+        if (!opt_.symmetry.empty())
+          (pair_sum<false, true>(ba, i, std::get<B>(ghosts_), offsets_[n_bodies + B], offsets_[n_bodies + B + 1], nbrs, acc, Ri,
+                           art_of<B>(art_R_ghost_, 0)),
+           ...);
       }
-      if (opt_.energy == energy_form::per_particle) {
-        // Own stress power + viscous heating (energy_form::per_particle).
-        real de = 0.5 * acc.de_visc;
-        if constexpr (!BodyA::is_point) {
-          de += ba.pr2[i] * ba.drho[i];  // -(p/rho) div v = (p/rho^2) drho/dt
-          if constexpr (BodyA::has_deviatoric) de += (ba.S[i].cwiseProduct(ba.L[i])).sum() / ba.rho[i];
-        }
-        ba.de[i] = de;
+      (std::make_index_sequence<n_bodies>{});
+      buf[gi] += acc;
+    }
+  }
+
+  // Sums the threads' buffers for body A's particles and finishes their rates.
+  template <std::size_t A>
+  void sym_finish_of(int T) {
+    auto& ba = std::get<A>(bodies_);
+    const std::size_t n = ba.size();
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t gi = offsets_[A] + i;
+      accum acc = sym_buf_[0][gi];
+      for (int t = 1; t < T; ++t) acc += sym_buf_[static_cast<std::size_t>(t)][gi];
+      finish_rates(ba, i, acc);
+    }
+  }
+
+  // Turns particle i's pair sums into its rates: density and energy rates,
+  // the cylindrical terms of the axisymmetric geometry, XSPH, the velocity
+  // gradient, and the per-particle energy form.
+  template <class BodyA>
+  void finish_rates(BodyA& ba, std::size_t i, const accum& acc) const {
+    ba.a[i] = acc.a;
+    ba.drho[i] = ba.rho[i] * acc.div;
+    ba.de[i] = 0.5 * acc.de;
+    // An isolated particle (no real neighbour within its support) is a lump
+    // of debris in free flight: it gets no cylindrical terms (no hoop strain
+    // rate, force or work), since a lone SPH ring near the axis stands for a
+    // fragment, not a hoop (see geometry/axisymmetric.hpp).
+    [[maybe_unused]] const bool isolated = acc.n_real == 0;
+    if constexpr (hoop) if (!isolated) {
+      const real r = radius(ba, i), vr = ba.v[i][1];
+      ba.drho[i] -= ba.rho[i] * vr / r;
+      real sigma_tt = -ba.p[i];
+      if constexpr (BodyA::has_deviatoric) sigma_tt += ba.S[i](2, 2);
+      if (opt_.axisymmetric == axisymmetric_form::conservative) {
+        // The r_j/r_i weighting supplies sigma_rr/(rho r) and sigma_zr/(rho r); what remains of
+        // the cylindrical terms is the hoop force -sigma_tt/(rho r) (radial).
+        ba.a[i][1] -= sigma_tt / (ba.rho[i] * r);
+      } else if constexpr (BodyA::has_deviatoric) {
+        ba.a[i][1] += (ba.S[i](1, 1) - ba.S[i](2, 2)) / (ba.rho[i] * r);
+        // Axial hoop term sigma_zr/(rho r) of (div sigma)_z = d_z s_zz + d_r s_rz + s_rz/r.
+        ba.a[i][0] += ba.S[i](0, 1) / (ba.rho[i] * r);
       }
+      ba.de[i] += sigma_tt * vr / (ba.rho[i] * r);
+    }
+    ba.xsph[i] = opt_.xsph * acc.xsph;
+    ba.mu_max[i] = acc.mu_max;
+    if constexpr (BodyA::has_deviatoric) {
+      ba.L[i].setZero();
+      ba.L[i].template topLeftCorner<D, D>() = acc.L;
+      if constexpr (hoop) ba.L[i](2, 2) = isolated ? 0.0 : ba.v[i][1] / radius(ba, i);
+    }
+    if (opt_.energy == energy_form::per_particle) {
+      // Own stress power + viscous heating (energy_form::per_particle).
+      real de = 0.5 * acc.de_visc;
+      if constexpr (!BodyA::is_point) {
+        de += ba.pr2[i] * ba.drho[i];  // -(p/rho) div v = (p/rho^2) drho/dt
+        if constexpr (BodyA::has_deviatoric) de += (ba.S[i].cwiseProduct(ba.L[i])).sum() / ba.rho[i];
+      }
+      ba.de[i] = de;
     }
   }
 
@@ -1175,44 +1301,127 @@ class solver {
     return nullptr;
   }
 
-  struct accum {
-    vec<D> a = vec<D>::Zero();
-    vec<D> xsph = vec<D>::Zero();
-    real div = 0;  // sum_j V_j v_ij . grad W
-    real de = 0;   // sum_j m_j coef v_ij . grad W (halved at the end)
-  real de_visc = 0;  // sum_j m_j Pi_ij v_ij . grad W (halved at the end)
-    real mu_max = 0;
-    int n_real = 0;  // axisymmetric: neighbours within the support that are real particles with mass
-    mat<D> L = mat<D>::Zero();  // sum_j V_j (v_j - v_i) (x) grad_i W_ij
+
+  // What one pair contributes to one of its particles, p, with q the other:
+  // g = grad_p W_pq, v = v_p - v_q (the other side of the same pair passes
+  // -g and -v; vgW = v . g, Pi and W are symmetric), mq the neighbour's mass
+  // (area mass in the axisymmetric geometry) and mqw its r_q/r_p-weighted
+  // mass (conservative axisymmetric form; = mq otherwise), Vq its volume,
+  // pr2 = p/rho^2 and Sp, Sq the D x D blocks of S/rho^2 of both (zero for a
+  // side without deviatoric stress), inv_rhobar = 1/rhobar_pq, and the
+  // artificial stress: fn = f_pq^n and Rp, Rq (null: none). The one place
+  // the pair physics of the momentum, continuity, energy, velocity-gradient
+  // and XSPH sums is written; both pair loops call it.
+  template <bool DevP, bool DevQ>
+  HVI_ALWAYS_INLINE void add_side(accum& acc, const vec<D>& g, const vec<D>& v, real vgW, real Pi, real W, real inv_rhobar, real mq,
+                real mqw, bool weighted, real Vq, real pr2p, real pr2q, const mat<D>& Sp, const mat<D>& Sq, bool art,
+                real fn, const mat<D>* Rp, const mat<D>* Rq) const {
+    acc.div += Vq * vgW;
+    acc.de_visc += mq * Pi * vgW;
+    if (hoop && weighted) {
+      // sum_j [m_j sigma_i/rho_i^2 + mjw sigma_j/rho_j^2] grad W, viscosity with (m_j + mjw)/2.
+      const real cw = mq * pr2p + mqw * pr2q;
+      vec<D> SgW = vec<D>::Zero();
+      if constexpr (DevP) SgW += mq * (Sp * g);
+      if constexpr (DevQ) SgW += mqw * (Sq * g);
+      acc.a += SgW - (cw + 0.5 * (mq + mqw) * Pi) * g;
+      acc.de += (cw + mq * Pi) * vgW - v.dot(SgW);
+    } else if constexpr (DevP || DevQ) {
+      const real coef = pr2p + pr2q + Pi;
+      // Deviatoric part of (sigma_p/rho_p^2 + sigma_q/rho_q^2) grad W.
+      mat<D> Spq;
+      if constexpr (DevP && DevQ) Spq = Sp + Sq;
+      else if constexpr (DevP) Spq = Sp;
+      else Spq = Sq;
+      const vec<D> SgW = Spq * g;
+      acc.a += mq * (SgW - coef * g);
+      acc.de += mq * (coef * vgW - v.dot(SgW));
+    } else {
+      const real coef = pr2p + pr2q + Pi;
+      acc.a -= (mq * coef) * g;
+      acc.de += mq * coef * vgW;
+    }
+    if constexpr (DevP || DevQ) {
+      if (art) {
+        // + f^n (R_p + R_q) grad W; its work as the viscous term's (both
+        // energy forms). In the axisymmetric conservative form the masses
+        // weight each side (m_q R_p + mqw R_q), otherwise m_q multiplies the sum.
+        const bool wt = hoop && weighted;
+        mat<D> Rpq = mat<D>::Zero();
+        if (Rp) Rpq = wt ? mat<D>(mq * *Rp) : *Rp;
+        if (Rq) Rpq += wt ? mat<D>(mqw * *Rq) : *Rq;
+        const real mass = wt ? 1.0 : mq;
+        const vec<D> RgW = fn * (Rpq * g);
+        const real w = v.dot(RgW);
+        acc.a += mass * RgW;
+        acc.de -= mass * w;
+        acc.de_visc -= mass * w;
+      }
+    }
+    if constexpr (DevP) acc.L -= Vq * v * g.transpose();
+    if (opt_.xsph > 0.0) acc.xsph -= (mq * inv_rhobar * W) * v;  // (v_q - v_p) = -v
+  }
+
+  // Shared quantities of one pair p, q within the support: viscosity Pi and
+  // mu (Monaghan 1992, file comment), from v . x, the squared distance and h_pq.
+  HVI_ALWAYS_INLINE void viscosity(real vr, real r2, real hij, real cp, real cq, real inv_rhobar, real& Pi, real& mu) const noexcept {
+    Pi = 0.0;
+    mu = 0.0;
+    if (vr < 0.0) {
+      mu = hij * vr / (r2 + opt_.av_eps * hij * hij);
+      const real cbar = 0.5 * (cp + cq);
+      Pi = (-opt_.alpha * cbar * mu + opt_.beta * mu * mu) * inv_rhobar;
+    }
+  }
+
+  // f_pq^n of the artificial stress from W(r, h_pq) (0 when it is off).
+  HVI_ALWAYS_INLINE real art_factor(bool art, real W, real hij, real inv_Wdp) const noexcept {
+    if (!art) return 0.0;
+    // W(r/h_ij, 1) = W(r, h_ij) h_ij^D (the kernels scale so).
+    const real f = W * kernel::detail::ipow<D>(hij) * inv_Wdp;
+    real fn = 1.0;
+    for (int q = 0; q < opt_.artificial_stress_n; ++q) fn *= f;
+    return fn;
+  }
+
+  // What both pair loops read of particle i once per row: position,
+  // velocity, density, h, sound speed, p/rho^2, the D x D block of S/rho^2
+  // (zero without deviatoric stress), and 1/W(dp, 1) of the artificial
+  // stress (sph_options::artificial_stress), 0 when it is off for this
+  // block: it is on when either side carries a deviatoric stress (Dev) and
+  // its R is stored.
+  struct row {
+    vec<D> x, v;
+    real rho, h, c, pr2;
+    mat<D> S_r2;
+    real inv_Wdp;
   };
+  template <bool Dev, class Body>
+  row row_of(const Body& b, std::size_t i, const mat<D>* Ri, const mat<D>* Rb) const noexcept {
+    row r{b.x[i], b.v[i], b.rho[i], b.h[i], b.c[i], b.pr2[i], mat<D>::Zero(), 0.0};
+    if constexpr (Body::has_deviatoric) r.S_r2 = b.Sr2[i].template topLeftCorner<D, D>();
+    if (Dev && (Ri != nullptr || Rb != nullptr))
+      r.inv_Wdp = 1.0 / kernel_type::template W<D>(opt_.artificial_stress_spacing, 1.0);
+    return r;
+  }
 
   // Sums the pair terms of particle i of body `ba` over its neighbours in the
   // block [lo_, hi_) of the global list, which belong to body (or ghost
   // body) `bb`. `Same` is true when bb is ba itself (skip i).
   template <bool Same, bool Ghost, class BodyA, class BodyB, class Span>
   void pair_sum(const BodyA& ba, std::size_t i, const BodyB& bb, std::size_t block_lo, std::size_t block_hi, const Span& nbrs,
-                accum& acc, const mat<D>* Ri, const mat<D>* Rb) const {
+                accum& acc_out, const mat<D>* Ri, const mat<D>* Rb) const {
+    // Sums go into a local copy, so that the compiler may keep them in
+    // registers (a caller's accum may alias the bodies' arrays).
+    accum acc = acc_out;
     const auto lo = static_cast<std::uint32_t>(block_lo);
     const auto hi = static_cast<std::uint32_t>(block_hi);
     auto first = std::lower_bound(nbrs.begin(), nbrs.end(), lo);
     auto last = std::lower_bound(first, nbrs.end(), hi);
-    const vec<D>& xi = ba.x[i];
-    const vec<D>& vi = ba.v[i];
-    const real rhoi = ba.rho[i], hi_ = ba.h[i], ci = ba.c[i];
-    const real pi_r2 = ba.pr2[i];
     constexpr real support = kernel_type::support;
     constexpr bool devA = BodyA::has_deviatoric, devB = BodyB::has_deviatoric;
-    mat<D> Si_r2 = mat<D>::Zero();
-    if constexpr (devA) Si_r2 = ba.Sr2[i].template topLeftCorner<D, D>();
-    // Artificial stress (sph_options::artificial_stress): on for this block
-    // when either side carries a deviatoric stress and its R is stored.
-    const bool art = (devA || devB) && (Ri != nullptr || Rb != nullptr);
-    mat<D> R_i = mat<D>::Zero();
-    real inv_Wdp = 0.0;
-    if (art) {
-      if (Ri) R_i = *Ri;
-      inv_Wdp = 1.0 / kernel_type::template W<D>(opt_.artificial_stress_spacing, 1.0);
-    }
+    const auto [xi, vi, rhoi, hi_, ci, pi_r2, Si_r2, inv_Wdp] = row_of<devA || devB>(ba, i, Ri, Rb);
+    const bool art = inv_Wdp > 0.0;
     // Axisymmetric conservative form: the neighbour's part of each pair term
     // carries the weight r_j/r_i, i.e. the mass mjw = M_j/(2 pi r_i) instead
     // of the area mass m_j = M_j/(2 pi r_j); for a ghost (mirror image) the
@@ -1232,27 +1441,20 @@ class solver {
       const real hij = 0.5 * (hi_ + bb.h[j]);
       if (r2 >= support * support * hij * hij || r2 == 0.0) continue;
       if constexpr (hoop && !Ghost) acc.n_real += bb.m[j] > 0.0 ? 1 : 0;
-      const real r = std::sqrt(r2);
-      const vec<D> gW = (kernel_type::template dWdr<D>(r, hij) / r) * xij;
+      // W and (dW/dr)/r in one kernel evaluation (one exp and no square root
+      // for the Gaussian).
+      const kernel::pair_value kv = kernel::evaluate_pair<D, kernel_type>(r2, hij);
+      const vec<D> gW = kv.dWdr_over_r * xij;
       const vec<D> vij = vi - bb.v[j];
       const real rhoj = bb.rho[j];
+      const real inv_rhobar = 2.0 / (rhoi + rhoj);  // for the viscosity and XSPH
+      const real vgW = vij.dot(gW);
+      real Pi, mu;
+      viscosity(vij.dot(xij), r2, hij, ci, bb.c[j], inv_rhobar, Pi, mu);
+      acc.mu_max = std::max(acc.mu_max, -mu);
       real mj;
       if constexpr (hoop) mj = bb.mp[j];  // area mass (ring mass / 2 pi r)
       else mj = bb.m[j];
-      const real vgW = vij.dot(gW);
-      const real Vj = bb.vol[j];
-      acc.div += Vj * vgW;
-      const real vr = vij.dot(xij);
-      real Pi = 0.0;
-      if (vr < 0.0) {
-        const real mu = hij * vr / (r2 + opt_.av_eps * hij * hij);
-        const real cbar = 0.5 * (ci + bb.c[j]);
-        const real rhobar = 0.5 * (rhoi + rhoj);
-        Pi = (-opt_.alpha * cbar * mu + opt_.beta * mu * mu) / rhobar;
-        acc.mu_max = std::max(acc.mu_max, -mu);
-      }
-      const real coef = pi_r2 + bb.pr2[j] + Pi;
-      acc.de_visc += mj * Pi * vgW;
       [[maybe_unused]] real mjw = mj;
       if constexpr (hoop) {
         if (weighted) {
@@ -1260,51 +1462,83 @@ class solver {
           else mjw = bb.m[j] * inv_2pi_ri;
         }
       }
-      if (hoop && weighted) {
-        // sum_j [m_j sigma_i/rho_i^2 + mjw sigma_j/rho_j^2] grad W, viscosity with (m_j + mjw)/2.
-        const real cw = mj * pi_r2 + mjw * bb.pr2[j];
-        vec<D> SgW = vec<D>::Zero();
-        if constexpr (devA) SgW += mj * (Si_r2 * gW);
-        if constexpr (devB) SgW += mjw * (bb.Sr2[j].template topLeftCorner<D, D>() * gW);
-        acc.a += SgW - (cw + 0.5 * (mj + mjw) * Pi) * gW;
-        acc.de += (cw + mj * Pi) * vgW - vij.dot(SgW);
-      } else if constexpr (devA || devB) {
-        // Deviatoric part of (sigma_i/rho_i^2 + sigma_j/rho_j^2) grad W.
-        mat<D> Sij = Si_r2;
-        if constexpr (devB) Sij += bb.Sr2[j].template topLeftCorner<D, D>();
-        const vec<D> SgW = Sij * gW;
-        acc.a += mj * (SgW - coef * gW);
-        acc.de += mj * (coef * vgW - vij.dot(SgW));
-      } else {
-        acc.a -= (mj * coef) * gW;
-        acc.de += mj * coef * vgW;
+      mat<D> Sj = mat<D>::Zero();
+      if constexpr (devB) Sj = bb.Sr2[j].template topLeftCorner<D, D>();
+      add_side<devA, devB>(acc, gW, vij, vgW, Pi, kv.W, inv_rhobar, mj, mjw, weighted, bb.vol[j], pi_r2, bb.pr2[j], Si_r2, Sj,
+                           art, art_factor(art, kv.W, hij, inv_Wdp), Ri, Rb ? Rb + j : nullptr);
+    }
+    acc_out = acc;
+  }
+
+  // The symmetric pair loop's row of particle i (global index gi) of body
+  // `ba` against the real particles of body B with a higher global index:
+  // each pair's shared quantities once, then add_side for i (into acc) and
+  // for j (into the thread's buffer, with -grad W and -v_ij).
+  template <std::size_t A, std::size_t B, class BodyA, class BodyB, class Span>
+  void pair_sym(const BodyA& ba, std::size_t i, std::size_t gi, const BodyB& bb, const Span& nbrs, accum& acc_out,
+                std::vector<accum>& buf, const mat<D>* Ri, const mat<D>* Rb) const {
+    accum acc = acc_out;  // local, as in pair_sum
+    const auto lo = static_cast<std::uint32_t>(offsets_[B]);
+    const auto hi = static_cast<std::uint32_t>(offsets_[B + 1]);
+    const auto start = std::max(lo, static_cast<std::uint32_t>(gi + 1));
+    if (start >= hi) return;
+    auto first = std::lower_bound(nbrs.begin(), nbrs.end(), start);
+    auto last = std::lower_bound(first, nbrs.end(), hi);
+    accum* const bj_base = buf.data() + lo;
+    constexpr real support = kernel_type::support;
+    constexpr bool devA = BodyA::has_deviatoric, devB = BodyB::has_deviatoric;
+    const auto [xi, vi, rhoi, hi_, ci, pi_r2, Si_r2, inv_Wdp] = row_of<devA || devB>(ba, i, Ri, Rb);
+    const bool art = inv_Wdp > 0.0;
+    real mi;
+    if constexpr (hoop) mi = ba.mp[i];
+    else mi = ba.m[i];
+    [[maybe_unused]] real inv_2pi_ri = 0;
+    [[maybe_unused]] bool weighted = false;
+    if constexpr (hoop) {
+      weighted = opt_.axisymmetric == axisymmetric_form::conservative;
+      inv_2pi_ri = 1.0 / (2.0 * std::numbers::pi * radius(ba, i));
+    }
+    const real Vi = ba.vol[i];
+    for (auto it = first; it != last; ++it) {
+      const std::size_t j = *it - lo;
+      const vec<D> xij = xi - bb.x[j];
+      const real r2 = xij.squaredNorm();
+      const real hij = 0.5 * (hi_ + bb.h[j]);
+      if (r2 >= support * support * hij * hij || r2 == 0.0) continue;
+      accum& bj = bj_base[j];
+      if constexpr (hoop) {
+        acc.n_real += bb.m[j] > 0.0 ? 1 : 0;
+        bj.n_real += ba.m[i] > 0.0 ? 1 : 0;
       }
-      if constexpr (devA || devB) {
-        if (art) {
-          // + f^n (R_i + R_j) grad W, f = W(r, h_ij)/W(dp, h_ij) = W(r/h_ij, 1)/W(dp/h_ij, 1);
-          // its work as the viscous term's (both energy forms). In the
-          // axisymmetric conservative form the masses weight each side
-          // (m_j R_i + mjw R_j), otherwise m_j multiplies the sum.
-          const bool wt = hoop && weighted;
-          const real f = kernel_type::template W<D>(r / hij, 1.0) * inv_Wdp;
-          real fn = 1.0;
-          for (int q = 0; q < opt_.artificial_stress_n; ++q) fn *= f;
-          mat<D> Rij = wt ? mat<D>(mj * R_i) : R_i;
-          if (Rb) Rij += wt ? mat<D>(mjw * Rb[j]) : Rb[j];
-          const real mass = wt ? 1.0 : mj;
-          const vec<D> RgW = fn * (Rij * gW);
-          const real w = vij.dot(RgW);
-          acc.a += mass * RgW;
-          acc.de -= mass * w;
-          acc.de_visc -= mass * w;
+      const kernel::pair_value kv = kernel::evaluate_pair<D, kernel_type>(r2, hij);
+      const vec<D> gW = kv.dWdr_over_r * xij;
+      const vec<D> vij = vi - bb.v[j];
+      const real inv_rhobar = 2.0 / (rhoi + bb.rho[j]);
+      const real vgW = vij.dot(gW);
+      real Pi, mu;
+      viscosity(vij.dot(xij), r2, hij, ci, bb.c[j], inv_rhobar, Pi, mu);
+      acc.mu_max = std::max(acc.mu_max, -mu);
+      bj.mu_max = std::max(bj.mu_max, -mu);
+      real mj;
+      if constexpr (hoop) mj = bb.mp[j];
+      else mj = bb.m[j];
+      [[maybe_unused]] real mjw = mj, miw = mi;
+      if constexpr (hoop) {
+        if (weighted) {
+          mjw = bb.m[j] * inv_2pi_ri;
+          miw = ba.m[i] / (2.0 * std::numbers::pi * radius(bb, j));
         }
       }
-      if constexpr (devA) acc.L -= Vj * vij * gW.transpose();
-      if (opt_.xsph > 0.0) {
-        const real rhobar = 0.5 * (rhoi + rhoj);
-        acc.xsph += (mj / rhobar * kernel_type::template W<D>(r, hij)) * (bb.v[j] - vi);
-      }
+      mat<D> Sj = mat<D>::Zero();
+      if constexpr (devB) Sj = bb.Sr2[j].template topLeftCorner<D, D>();
+      const real fn = art_factor(art, kv.W, hij, inv_Wdp);
+      const mat<D>* Rj = Rb ? Rb + j : nullptr;
+      add_side<devA, devB>(acc, gW, vij, vgW, Pi, kv.W, inv_rhobar, mj, mjw, weighted, bb.vol[j], pi_r2, bb.pr2[j], Si_r2, Sj,
+                           art, fn, Ri, Rj);
+      add_side<devB, devA>(bj, -gW, -vij, vgW, Pi, kv.W, inv_rhobar, mi, miw, weighted, Vi, bb.pr2[j], pi_r2, Sj, Si_r2, art,
+                           fn, Rj, Ri);
     }
+    acc_out = acc;
   }
 
   sph_options opt_;
@@ -1336,6 +1570,8 @@ class solver {
   long frozen_n_ = 0;
   long steps_ = 0;
   long rhs_evals_ = 0;
+  // pair_loop::symmetric: one accumulator buffer per thread over all real particles.
+  std::vector<std::vector<accum>> sym_buf_;
 };
 
 }  // namespace hvi
