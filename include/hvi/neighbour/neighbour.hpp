@@ -17,9 +17,11 @@
 ///    point set, each point is its own neighbour (distance 0).
 ///  - Point indices are `std::uint32_t`; a search refuses point sets with
 ///    more than 2^32 - 1 points (`std::length_error`).
-///  - Queries run in parallel with OpenMP when it is enabled, in two passes
-///    (count, then fill), so the result does not depend on the thread count.
+///  - Queries run in parallel with OpenMP when it is enabled, each query's
+///    list in its own slice, so the result does not depend on the thread
+///    count (`detail::fill_csr`).
 
+#include <algorithm>
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
@@ -28,6 +30,10 @@
 #include <span>
 #include <stdexcept>
 #include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "hvi/core/types.hpp"
 
@@ -128,50 +134,87 @@ inline void check_point_count(std::size_t n) {
 /// costs more than it saves).
 inline constexpr std::ptrdiff_t parallel_threshold = 256;
 
-/// Fills `out` for `n_queries` queries in two passes.
+/// Fills `out` for `n_queries` queries, running each query once.
 ///
 /// `visit(q, dst, cap)` must return the number of neighbours of query q and,
 /// when `cap > 0`, write the first min(count, cap) of them, sorted ascending,
 /// to `dst[0 .. cap)`; with `cap == 0` it only counts (dst may be null).
 /// `visit` is called concurrently from OpenMP threads and must be
-/// thread-safe and must not throw. Pass 1 counts, the exclusive prefix sum
-/// gives the offsets, pass 2 writes each query's list straight into its
-/// slice of `out.indices`. Each slice is owned by one query, so the result is
-/// identical for any number of threads and any schedule, and no memory is
-/// allocated per query.
-/// \throws std::logic_error if the two passes disagree (a non-deterministic
-///         `visit`, i.e. a bug).
+/// thread-safe and must not throw. Each thread visits its queries into a
+/// scratch array (grown and the query repeated when a list does not fit)
+/// and appends the lists to its own store; the prefix sum of the counts
+/// gives the offsets, and the lists are copied to their slices of
+/// `out.indices`. Each query's list depends only on the query, so the result
+/// is identical for any number of threads and any schedule. (An earlier
+/// version ran every query twice, once to count and once to write: the
+/// search was 13% of a 2D step, bench/PYSPH.md.)
+/// \throws std::logic_error if a repeated query gives a different count (a
+///         non-deterministic `visit`, i.e. a bug).
 template <class Visit>
 void fill_csr(std::size_t n_queries, csr_list& out, const Visit& visit) {
   out.offsets.assign(n_queries + 1, 0);
   const auto nq = static_cast<std::ptrdiff_t>(n_queries);
   std::size_t* const counts = out.offsets.data() + 1;
-
+  int threads = 1;
 #ifdef _OPENMP
-#pragma omp parallel for schedule(dynamic, 64) if (nq >= parallel_threshold)
+  if (nq >= parallel_threshold) threads = omp_get_max_threads();
 #endif
-  for (std::ptrdiff_t q = 0; q < nq; ++q) {
-    const auto i = static_cast<std::size_t>(q);
-    counts[i] = visit(i, static_cast<std::uint32_t*>(nullptr), std::size_t{0});
+  // Per-thread stores and scratch arrays, and the query -> (thread, place)
+  // map, kept between calls (thread_local: OpenMP's pool threads persist), so
+  // that a rebuild allocates and faults in no fresh memory.
+  std::vector<std::vector<std::uint32_t>*> store(static_cast<std::size_t>(threads));
+  // (The map is the calling thread's: inside the parallel region only these
+  // pointers name it, a thread_local's name there would be each thread's own.)
+  static thread_local std::vector<std::size_t> where_store;
+  static thread_local std::vector<int> owner_store;
+  where_store.resize(n_queries);
+  owner_store.resize(n_queries);
+  std::size_t* const where = where_store.data();
+  int* const owner = owner_store.data();
+  bool mismatch = false;
+#ifdef _OPENMP
+#pragma omp parallel num_threads(threads) reduction(|| : mismatch)
+#endif
+  {
+    int t = 0;
+#ifdef _OPENMP
+    t = omp_get_thread_num();
+#endif
+    static thread_local std::vector<std::uint32_t> st, scratch;
+    st.clear();
+    if (scratch.size() < 256) scratch.resize(256);
+    store[static_cast<std::size_t>(t)] = &st;
+#ifdef _OPENMP
+#pragma omp for schedule(dynamic, 64)
+#endif
+    for (std::ptrdiff_t q = 0; q < nq; ++q) {
+      const auto i = static_cast<std::size_t>(q);
+      std::size_t n = visit(i, scratch.data(), scratch.size());
+      if (n > scratch.size()) {
+        scratch.resize(std::max(n, 2 * scratch.size()));
+        const std::size_t again = visit(i, scratch.data(), scratch.size());
+        mismatch = mismatch || again != n;
+      }
+      counts[i] = n;
+      owner[i] = t;
+      where[i] = st.size();
+      st.insert(st.end(), scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(std::min(n, scratch.size())));
+    }
   }
+  if (mismatch) throw std::logic_error("hvi::neighbour: a repeated query gave a different count");
 
   std::partial_sum(out.offsets.begin(), out.offsets.end(), out.offsets.begin());
-  out.indices.assign(out.offsets.back(), 0);
-
-  bool mismatch = false;
+  out.indices.resize(out.offsets.back());
   const std::size_t* const offsets = out.offsets.data();
   std::uint32_t* const indices = out.indices.data();
 #ifdef _OPENMP
-#pragma omp parallel for schedule(dynamic, 64) reduction(|| : mismatch) if (nq >= parallel_threshold)
+#pragma omp parallel for schedule(static) if (nq >= parallel_threshold)
 #endif
   for (std::ptrdiff_t q = 0; q < nq; ++q) {
     const auto i = static_cast<std::size_t>(q);
-    const std::size_t cap = offsets[i + 1] - offsets[i];
-    if (cap == 0) continue;
-    const std::size_t got = visit(i, indices + offsets[i], cap);
-    mismatch = mismatch || got != cap;
+    const auto& st = *store[static_cast<std::size_t>(owner[i])];
+    std::copy_n(st.data() + where[i], offsets[i + 1] - offsets[i], indices + offsets[i]);
   }
-  if (mismatch) throw std::logic_error("hvi::neighbour: count and fill passes disagree");
 }
 
 }  // namespace detail
