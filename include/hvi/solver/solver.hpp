@@ -1358,7 +1358,9 @@ class solver {
         acc.de_visc -= mass * w;
       }
     }
-    if constexpr (DevP) acc.L -= Vq * v * g.transpose();
+    if constexpr (DevP)
+      for (int a = 0; a < D; ++a)
+        for (int b = 0; b < D; ++b) acc.L(a, b) -= Vq * (v[a] * g[b]);
     if (opt_.xsph > 0.0) acc.xsph -= (mq * inv_rhobar * W) * v;  // (v_q - v_p) = -v
   }
 
@@ -1533,10 +1535,61 @@ class solver {
       if constexpr (devB) Sj = bb.Sr2[j].template topLeftCorner<D, D>();
       const real fn = art_factor(art, kv.W, hij, inv_Wdp);
       const mat<D>* Rj = Rb ? Rb + j : nullptr;
-      add_side<devA, devB>(acc, gW, vij, vgW, Pi, kv.W, inv_rhobar, mj, mjw, weighted, bb.vol[j], pi_r2, bb.pr2[j], Si_r2, Sj,
-                           art, fn, Ri, Rj);
-      add_side<devB, devA>(bj, -gW, -vij, vgW, Pi, kv.W, inv_rhobar, mi, miw, weighted, Vi, bb.pr2[j], pi_r2, Sj, Si_r2, art,
-                           fn, Rj, Ri);
+      if (hoop && weighted) {
+        // The two sides carry different weights: each its own terms.
+        add_side<devA, devB>(acc, gW, vij, vgW, Pi, kv.W, inv_rhobar, mj, mjw, weighted, bb.vol[j], pi_r2, bb.pr2[j], Si_r2,
+                             Sj, art, fn, Ri, Rj);
+        add_side<devB, devA>(bj, -gW, -vij, vgW, Pi, kv.W, inv_rhobar, mi, miw, weighted, Vi, bb.pr2[j], pi_r2, Sj, Si_r2,
+                             art, fn, Rj, Ri);
+        continue;
+      }
+      // Unweighted: add_side's terms for j are those for i with -grad W and
+      // -v_ij, i.e. the same force F and work E per unit mass of the
+      // neighbour, with opposite sign for F: computed once.
+      const real coef = pi_r2 + bb.pr2[j] + Pi;
+      vec<D> F = -coef * gW;
+      real E = coef * vgW;
+      real Ev = Pi * vgW;
+      if constexpr (devA || devB) {
+        mat<D> Spq;
+        if constexpr (devA && devB) Spq = Si_r2 + Sj;
+        else if constexpr (devA) Spq = Si_r2;
+        else Spq = Sj;
+        const vec<D> SgW = Spq * gW;
+        F += SgW;
+        E -= vij.dot(SgW);
+        if (art) {
+          mat<D> Rpq = mat<D>::Zero();
+          if (Ri) Rpq = *Ri;
+          if (Rj) Rpq += *Rj;
+          const vec<D> RgW = fn * (Rpq * gW);
+          const real w = vij.dot(RgW);
+          F += RgW;
+          E -= w;
+          Ev -= w;
+        }
+      }
+      acc.a += mj * F;
+      bj.a -= mi * F;
+      acc.de += mj * E;
+      bj.de += mi * E;
+      acc.de_visc += mj * Ev;
+      bj.de_visc += mi * Ev;
+      acc.div += bb.vol[j] * vgW;
+      bj.div += Vi * vgW;
+      // (-v)(-grad W)^T for j: the same outer product. Written out: Eigen's
+      // 2 x 2 update was left as a call in this loop (6% of a 2D step).
+      for (int a = 0; a < D; ++a)
+        for (int b = 0; b < D; ++b) {
+          const real vg = vij[a] * gW[b];
+          if constexpr (devA) acc.L(a, b) -= bb.vol[j] * vg;
+          if constexpr (devB) bj.L(a, b) -= Vi * vg;
+        }
+      if (opt_.xsph > 0.0) {
+        const real c = inv_rhobar * kv.W;
+        acc.xsph -= (mj * c) * vij;
+        bj.xsph += (mi * c) * vij;
+      }
     }
     acc_out = acc;
   }
