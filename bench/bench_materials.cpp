@@ -272,15 +272,17 @@ void BM_composite(benchmark::State& bs) {
   std::vector<mat3> L;
   const auto saved = composite_states(m, L);
   std::vector<mat3> out(n_states);
-  std::size_t yielded = 0, failed = 0;
+  std::size_t yielded = 0, failed = 0, iterations = 0;
   for (const auto& s : saved) failed += s.failure.max_damage() > 0.0;
   for (auto _ : bs) {
     yielded = 0;
+    iterations = 0;
     for (std::size_t i = 0; i < n_states; ++i) {
       auto s = saved[i];
       const auto r = m.update(s, L[i], dt, 1e-4);
       out[i] = r.stress;
       yielded += r.yielded;
+      iterations += static_cast<std::size_t>(r.iterations);
     }
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
@@ -288,6 +290,8 @@ void BM_composite(benchmark::State& bs) {
   set_counters(bs);
   bs.counters["yield_fraction"] = static_cast<double>(yielded) / n_states;
   bs.counters["damaged_fraction"] = static_cast<double>(failed) / n_states;
+  // Cutting-plane iterations per yielding state (the return mapping's cost).
+  bs.counters["iterations_per_yield"] = yielded ? static_cast<double>(iterations) / static_cast<double>(yielded) : 0.0;
 }
 BENCHMARK(BM_composite<cards::dm0>)->Name("BM_composite/DM0");
 BENCHMARK(BM_composite<cards::dm1>)->Name("BM_composite/DM1");

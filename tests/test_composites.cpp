@@ -473,3 +473,80 @@ TEST_CASE("composites: a return mapping that cannot converge falls back onto the
   CHECK(not_converged > 0);  // the case exercises the fallback
   CHECK(worst < 0.01);
 }
+
+TEST_CASE("composites: dp/de at fixed density equals the difference of two EOS evaluations", "[composites][eos]") {
+  // Used by the material points' energy correction in place of two evaluations.
+  auto check = [](const auto& E, const char* what) {
+    double worst = 0;
+    for (const double x : {0.6, 0.9, 0.999, 1.0, 1.001, 1.2, 1.6}) {
+      const double rho = x * E.rho0();
+      for (const double e1 : {-2e5, 0.0, 3e5, 2e6}) {
+        const double e2 = e1 + 7.5e4;
+        const double dp = E.evaluate(rho, e2).p - E.evaluate(rho, e1).p;
+        const double scale = std::max({std::abs(E.evaluate(rho, e1).p), std::abs(E.evaluate(rho, e2).p), 1.0});
+        worst = std::max(worst, std::abs(E.dp_de(rho) * (e2 - e1) - dp) / scale);
+      }
+    }
+    INFO(what << ": largest difference relative to the pressure " << worst);
+    CHECK(worst < 1e-12);
+  };
+  check(cards::dm2().coupling.eos(), "DM2 shock EOS, Gamma rho constant on expansion");
+  check(cards::kfrp().coupling.eos(), "KFRP polynomial");
+  auto g = cards::hb26t();
+  g.coupling.set_expansion(eos::expansion_gruneisen::gamma_constant);
+  check(g.coupling.eos(), "HB26T polynomial, Gamma constant on expansion");
+  auto d = cards::dm2();
+  d.coupling.set_expansion(eos::expansion_gruneisen::gamma_constant);
+  check(d.coupling.eos(), "DM2 shock EOS, Gamma constant on expansion");
+}
+
+TEST_CASE("composites: von Mises' sparse effective stress and gradient equal the generic quadratic forms",
+          "[composites][strength]") {
+  for (const auto mode : {strength::von_mises_mode::material_shear, strength::von_mises_mode::deviator}) {
+    const auto vm = strength::orthotropic_von_mises::from("test", 1e9, 1e8, mode);
+    const strength::quadratic_yield& generic = vm;
+    double worst_s = 0, worst_g = 0;
+    std::uint32_t state = 7;
+    auto u = [&] {
+      state = state * 1664525u + 1013904223u;
+      return static_cast<double>(state >> 8) / static_cast<double>(1u << 24) - 0.5;
+    };
+    for (int k = 0; k < 200; ++k) {
+      voigt::vector s;
+      for (int i = 0; i < 6; ++i) s(i) = 1e9 * u();
+      const double sb = generic.effective_stress(s);
+      REQUIRE(sb > 0.0);
+      worst_s = std::max(worst_s, std::abs(vm.effective_stress(s) - sb) / sb);
+      worst_g = std::max(worst_g, (vm.gradient(s) - generic.gradient(s)).norm() / generic.gradient(s).norm());
+    }
+    INFO("mode " << static_cast<int>(mode) << ": effective stress differs by " << worst_s << ", gradient by " << worst_g);
+    CHECK(worst_s < 1e-14);
+    CHECK(worst_g < 1e-14);
+    CHECK(vm.gradient(voigt::vector::Zero()).norm() == 0.0);
+  }
+}
+
+TEST_CASE("composites: every card's stiffness and yield matrix have the orthotropic pattern the products assume",
+          "[composites][strength]") {
+  // voigt::orthotropic_times (12 multiplications) stands for the 6 x 6
+  // products in the coupling, the criteria and the return mapping.
+  auto check = [](const auto& m, const char* what) {
+    INFO(what);
+    CHECK(voigt::is_orthotropic_pattern(m.coupling.stiffness()));
+    CHECK(voigt::is_orthotropic_pattern(m.strength.A()));
+    voigt::vector x;
+    x << 1.0, -2.0, 0.5, 3.0, -1.5, 0.25;
+    const voigt::vector full = m.coupling.stiffness() * x, fast = voigt::orthotropic_times(m.coupling.stiffness(), x);
+    CHECK((full - fast).norm() <= 1e-15 * full.norm());
+  };
+  check(cards::dm0(), "DM0");
+  check(cards::dm1(), "DM1");
+  check(cards::dm2(), "DM2");
+  check(cards::im1(), "IM1");
+  check(cards::im4(), "IM4");
+  check(cards::kfrp(), "KFRP");
+  check(cards::hb26t(), "HB26T");
+  voigt::matrix M = voigt::matrix::Identity();
+  M(0, 4) = 1e-300;
+  CHECK_FALSE(voigt::is_orthotropic_pattern(M));
+}

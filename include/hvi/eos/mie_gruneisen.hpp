@@ -170,6 +170,15 @@ class mie_gruneisen {
     return {p, e, dp, de};
   }
 
+  /// dp/de at fixed density rho, Gamma(rho) rho [kg/m^3]: the EOS is linear
+  /// in e at fixed density, so p(rho, e2) - p(rho, e1) = dp_de(rho) (e2 - e1)
+  /// (the material points' energy correction uses it instead of two
+  /// evaluations; tests/test_eos_cards.cpp checks it against them).
+  real dp_de(real rho) const noexcept {
+    const bool gas = rho < rho0_ && expansion_ == expansion_gruneisen::gamma_constant;
+    return gas ? g0_ * rho : g0_ * rho0_ + b_ * (rho - rho0_);
+  }
+
   /// Pressure and sound speed at density rho and specific internal energy e.
   /// c^2 = dp/drho|_e + (p/rho^2) dp/de|_rho, floored at (0.05 c0)^2 so that
   /// a strongly expanded, cold state keeps a finite time step (documented

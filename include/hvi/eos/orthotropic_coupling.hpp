@@ -97,7 +97,7 @@ class orthotropic_coupling {
   voigt::vector stress(const voigt::vector& eps_d, real rho, real e) const noexcept {
     const real ev = volumetric_strain(rho);
     const real pe = eos_.evaluate(rho, e).p;
-    voigt::vector s = el_.stiffness() * strain_deviator(eps_d) + (ev / 3.0) * Cd_;
+    voigt::vector s = voigt::orthotropic_times(el_.stiffness(), strain_deviator(eps_d)) + (ev / 3.0) * Cd_;
     const real shift = pe + K_ * ev;
     s(0) -= shift;
     s(1) -= shift;

@@ -103,6 +103,17 @@ class polynomial {
     out.set("expansion_gruneisen", expansion_ == expansion_gruneisen::gamma_constant ? "gamma_constant" : "gamma_rho_constant");
   }
 
+  /// dp/de at fixed density rho [kg/m^3] (the branch of `evaluate`): the EOS
+  /// is linear in e at fixed density, so p(rho, e2) - p(rho, e1) =
+  /// dp_de(rho) (e2 - e1) (used by the material points' energy correction;
+  /// tests/test_eos_cards.cpp checks it against two evaluations).
+  real dp_de(real rho) const noexcept {
+    const real mu = rho / rho0_ - 1.0;
+    if (mu >= 0.0) return (B0_ + B1_ * mu) * rho0_;
+    if (expansion_ == expansion_gruneisen::gamma_constant) return B0_ * rho;
+    return B0_ * rho0_;
+  }
+
   /// Pressure and squared sound speed at density rho and specific internal
   /// energy e.
   state evaluate(real rho, real e) const noexcept {

@@ -146,6 +146,46 @@ inline matrix strain_rotation(const mat3& Q) noexcept {
   return N;
 }
 
+/// M x for a 6 x 6 matrix of orthotropic structure in the material frame:
+/// a full normal block M(0..2, 0..2) and a diagonal shear block, every other
+/// entry zero (the stiffness C of `orthotropic_elastic`, whose off-block
+/// entries are set to exact zeros, and the criterion matrix A of the
+/// quadratic yield criteria). Equal to M * x for such M, with 12
+/// multiplications instead of 36 (the 6 x 6 products were a tenth of a DM1
+/// update, bench/README.md). Entries outside the pattern are ignored.
+HVI_ALWAYS_INLINE vector orthotropic_times(const matrix& M, const vector& x) noexcept {
+  vector y;
+  for (int i = 0; i < 3; ++i) y(i) = M(i, 0) * x(0) + M(i, 1) * x(1) + M(i, 2) * x(2);
+  for (int i = 3; i < 6; ++i) y(i) = M(i, i) * x(i);
+  return y;
+}
+
+/// Q^T S Q for a symmetric S: the six independent entries only, written
+/// out (45 multiplications instead of the 54 of two general 3 x 3 products,
+/// and inlined; the frame rotations of a material-point update). The
+/// result is exactly symmetric.
+HVI_ALWAYS_INLINE mat3 congruence_t(const mat3& Q, const mat3& S) noexcept {
+  mat3 T;  // S Q
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) T(i, j) = S(i, 0) * Q(0, j) + S(i, 1) * Q(1, j) + S(i, 2) * Q(2, j);
+  mat3 out;
+  for (int i = 0; i < 3; ++i)
+    for (int j = i; j < 3; ++j) {
+      out(i, j) = Q(0, i) * T(0, j) + Q(1, i) * T(1, j) + Q(2, i) * T(2, j);
+      out(j, i) = out(i, j);
+    }
+  return out;
+}
+
+/// Whether M has the orthotropic pattern of `orthotropic_times` (every entry
+/// outside the normal block and the shear diagonal exactly zero).
+inline bool is_orthotropic_pattern(const matrix& M) noexcept {
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j)
+      if (!((i < 3 && j < 3) || i == j) && M(i, j) != 0.0) return false;
+  return true;
+}
+
 }  // namespace voigt
 
 /// Frame convention for composite bodies: R is the 3 x 3 rotation whose
@@ -263,6 +303,11 @@ class orthotropic_elastic {
 
     m.C_ = S.inverse();
     m.C_ = 0.5 * (m.C_ + m.C_.transpose()).eval();  // exact symmetry
+    // The inverse of S's pattern has the same pattern: make its zeros exact,
+    // so that voigt::orthotropic_times is C * x.
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j)
+        if (!((i < 3 && j < 3) || i == j)) m.C_(i, j) = 0.0;
     // Belt and braces: numerical positive definiteness of C itself (the
     // checks above make it hold analytically; rounding could still break it
     // for nearly singular constants).

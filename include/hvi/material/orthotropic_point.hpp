@@ -89,7 +89,7 @@ struct orthotropic_state {
   std::array<real, 3> open{};
   FailureState failure{};          ///< failure-model state
   /// The nominal Cauchy stress in global coordinates [Pa].
-  mat3 stress_global() const { return R * voigt::to_stress(stress) * R.transpose(); }
+  mat3 stress_global() const { return voigt::congruence_t(R.transpose(), voigt::to_stress(stress)); }
   /// Pressure of the nominal stress, -tr/3 [Pa].
   real pressure() const noexcept { return eos::pressure_of(stress); }
   /// Applies `v` to every field, the failure state's included (checkpoints:
@@ -117,6 +117,7 @@ struct orthotropic_result {
   real damage = 0;             ///< largest damage of any direction after the step (0..1)
   bool yielded = false;        ///< the strength policy returned the stress
   bool converged = true;       ///< the return mapping converged
+  int iterations = 0;          ///< cutting-plane iterations of the return mapping (0: elastic)
 };
 
 /// An orthotropic material: EOS (via Anderson coupling), strength and
@@ -166,7 +167,7 @@ struct orthotropic_material {
     const mat3 Q = strength::incremental_rotation(dOmega, 1.0);
     const mat3 Qh = strength::incremental_rotation(dOmega, 0.5);
     const mat3 Rmid = Qh * s.R;
-    const voigt::vector de = voigt::from_strain(strength::sym(Rmid.transpose() * dE * Rmid));
+    const voigt::vector de = voigt::from_strain(voigt::congruence_t(Rmid, dE));  // Rmid^T dE Rmid
     const real rho_new = s.rho * std::exp(-(de(0) + de(1) + de(2)));
     const real rho_mid = std::sqrt(s.rho * rho_new);
     const real e_pred = s.e + s.stress.dot(de) / rho_mid;
@@ -185,7 +186,7 @@ struct orthotropic_material {
         open_sum += open[d];
       }
     }
-    const real rho_solid = rho_new * std::exp(open_sum);
+    const real rho_solid = any_failed ? rho_new * std::exp(open_sum) : rho_new;
     const voigt::vector eps_trial = s.eps_d + eos::strain_deviator(de_el);
     voigt::vector trial = coupling.stress(eps_trial, rho_solid, e_pred);
     auto ret = strength.update(trial, coupling.stiffness(), s.epsbar_p);
@@ -204,7 +205,12 @@ struct orthotropic_material {
     // Make the stored stress that of the stored energy: the energy correction
     // only changes the EOS pressure (an isotropic shift).
     const auto& E = coupling.eos();
-    const real dp = E.evaluate(rho_solid, e_new).p - E.evaluate(rho_solid, e_pred).p;
+    real dp;
+    if constexpr (requires { E.dp_de(rho_solid); }) {
+      dp = E.dp_de(rho_solid) * (e_new - e_pred);  // linear in e at fixed density: one evaluation, not two
+    } else {
+      dp = E.evaluate(rho_solid, e_new).p - E.evaluate(rho_solid, e_pred).p;
+    }
     voigt::vector eff = ret.stress, nom = nominal;
     for (int i = 0; i < 3; ++i) {
       eff(i) -= dp;
@@ -223,6 +229,7 @@ struct orthotropic_material {
     r.plastic_work = ret.plastic_work;
     r.yielded = ret.yielded;
     r.converged = ret.converged;
+    r.iterations = ret.iterations;
     r.damage = s.failure.max_damage();
     return r;
   }

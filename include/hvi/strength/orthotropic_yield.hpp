@@ -49,6 +49,8 @@
 /// compression). `master_extension::flat` keeps the last stress instead.
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <string>
 #include <string_view>
@@ -111,15 +113,28 @@ class quadratic_yield {
   /// Effective stress sigma_bar = sqrt(3/2 sigma_y^T A sigma_y) of a stress.
   real effective_stress(const voigt::vector& s) const noexcept {
     const voigt::vector y = seen(s);
-    const real f = y.dot(A_ * y);
+    const real f = y.dot(voigt::orthotropic_times(A_, y));
     return std::sqrt(1.5 * std::max(f, 0.0));
   }
   /// d sigma_bar / d sigma (strain-like Voigt vector). Zero at sigma_bar = 0.
   voigt::vector gradient(const voigt::vector& s) const noexcept {
+    voigt::vector g;
+    effective_and_gradient(s, g);
+    return g;
+  }
+  /// The effective stress of `s`, and its gradient in `g`, from one
+  /// evaluation of the quadratic form (the return mapping needs both at
+  /// every iterate; computing them apart repeated the work: a fifth of a DM1
+  /// update, bench/README.md).
+  real effective_and_gradient(const voigt::vector& s, voigt::vector& g) const noexcept {
     const voigt::vector y = seen(s);
-    const real sb = std::sqrt(1.5 * std::max(y.dot(A_ * y), 0.0));
-    if (!(sb > 0.0)) return voigt::vector::Zero();
-    voigt::vector g = (1.5 / sb) * (A_ * y);
+    const voigt::vector Ay = voigt::orthotropic_times(A_, y);
+    const real sb = std::sqrt(1.5 * std::max(y.dot(Ay), 0.0));
+    if (!(sb > 0.0)) {
+      g.setZero();
+      return sb;
+    }
+    g = (1.5 / sb) * Ay;
     const real p = eos::pressure_of(s);
     const bool dev = mode_ == pressure_mode::deviator || (mode_ == pressure_mode::tension_only && p > 0.0);
     if (dev) {  // d sigma_y / d sigma = I - d d^T / 3 on the normal part
@@ -135,35 +150,40 @@ class quadratic_yield {
       }
       if (s(im) < 0.0) g(im) -= g(0) + g(1) + g(2);
     }
-    return g;
+    return sb;
   }
 
   /// The return mapping of the file comment for a trial stress `trial`,
   /// stiffness `C` and a hardening law `k(epsbar)`, `H(epsbar)` given by
-  /// `curve` (anything with `flow_stress(e)` and `hardening(e)`), from the
-  /// start-of-step effective plastic strain `epsbar`.
+  /// `curve` (anything with `flow_stress(e)`, `hardening(e)` and, as this
+  /// class has them, `effective_stress(s)` and `effective_and_gradient(s, g)`:
+  /// a derived criterion may shadow those with cheaper equivalent forms), from
+  /// the start-of-step effective plastic strain `epsbar`. C must have the
+  /// orthotropic pattern of `voigt::orthotropic_times` (a material-frame
+  /// stiffness of `orthotropic_elastic` has it; checked in debug builds).
   template <class Curve>
   return_result return_map(const voigt::vector& trial, const voigt::matrix& C, real epsbar,
                            const Curve& curve) const noexcept {
+    assert(voigt::is_orthotropic_pattern(C));
     return_result r;
     r.stress = trial;
-    r.sigma_bar_trial = effective_stress(trial);
+    r.sigma_bar_trial = curve.effective_stress(trial);
     real eb = epsbar;
     real k = curve.flow_stress(eb);
     if (!(r.sigma_bar_trial > k)) return r;
     r.yielded = true;
     r.converged = false;
+    voigt::vector g;
     for (int it = 0; it < 100; ++it) {
-      const real sb = effective_stress(r.stress);
+      const real sb = curve.effective_and_gradient(r.stress, g);
       k = curve.flow_stress(eb);
       const real F = sb - k;
       if (F <= 1e-10 * std::max(k, 1.0)) {
         r.converged = true;
         break;
       }
-      const voigt::vector g = gradient(r.stress);
       const voigt::vector n = eos::strain_deviator(g);
-      const voigt::vector Cn = C * n;
+      const voigt::vector Cn = voigt::orthotropic_times(C, n);
       const real sn = std::max(r.stress.dot(n), 0.0) / sb;  // d epsbar / d lambda
       const real denom = g.dot(Cn) + curve.hardening(eb) * sn;
       if (!(denom > 1e-12 * g.squaredNorm() * C.diagonal().maxCoeff())) break;  // flow cannot reduce F
@@ -200,18 +220,18 @@ class quadratic_yield {
       return x;
     };
     real lo = 0.0, hi = 1.0;
-    if (effective_stress(at(0.0)) >= k) {
+    if (curve.effective_stress(at(0.0)) >= k) {
       hi = 0.0;
     } else {
       for (int it = 0; it < 60; ++it) {
         const real mid = 0.5 * (lo + hi);
-        (effective_stress(at(mid)) > k ? hi : lo) = mid;
+        (curve.effective_stress(at(mid)) > k ? hi : lo) = mid;
       }
       hi = lo;
     }
     r.stress = at(hi);
     r.deps_p = eos::strain_deviator(C.ldlt().solve(trial - r.stress));
-    const real sb = std::max(effective_stress(r.stress), 1e-30);
+    const real sb = std::max(curve.effective_stress(r.stress), 1e-30);
     r.depsbar_p = std::max(r.stress.dot(r.deps_p), 0.0) / sb;
     r.plastic_work = sb * r.depsbar_p;
   }
@@ -402,6 +422,36 @@ class orthotropic_von_mises : public quadratic_yield {
   real Y() const noexcept { return Y_; }
   /// Which stresses the criterion sees.
   von_mises_mode vm_mode() const noexcept { return vm_; }
+  /// The effective stress of `quadratic_yield::effective_stress` without
+  /// its 6 x 6 product: von Mises sees the stress itself (pressure mode
+  /// total) and A is sparse, 2 on the shear diagonal and, in the deviator
+  /// mode, the deviatoric normal block (2/3 on, -1/3 off the diagonal). Equal
+  /// to the generic form to rounding (tests/test_orthotropic.cpp); a fifth
+  /// of a DM2 update before (bench/README.md).
+  real effective_stress(const voigt::vector& s) const noexcept { return std::sqrt(1.5 * std::max(quad(s), 0.0)); }
+  /// d sigma_bar / d sigma, as `quadratic_yield::gradient` (zero at sigma_bar = 0).
+  voigt::vector gradient(const voigt::vector& s) const noexcept {
+    voigt::vector g;
+    effective_and_gradient(s, g);
+    return g;
+  }
+  /// Both at once, as `quadratic_yield::effective_and_gradient`.
+  real effective_and_gradient(const voigt::vector& s, voigt::vector& g) const noexcept {
+    const real sb = std::sqrt(1.5 * std::max(quad(s), 0.0));
+    if (!(sb > 0.0)) {
+      g.setZero();
+      return sb;
+    }
+    const real k = 1.5 / sb;
+    if (vm_ == von_mises_mode::deviator) {
+      const real m = (s(0) + s(1) + s(2)) / 3.0;
+      for (int i = 0; i < 3; ++i) g(i) = k * (s(i) - m);  // (A s)_i = 2/3 s_i - 1/3 (s_j + s_k)
+    } else {
+      g(0) = g(1) = g(2) = 0.0;
+    }
+    for (int i = 3; i < 6; ++i) g(i) = k * 2.0 * s(i);
+    return sb;
+  }
   /// Constant flow stress Y.
   real flow_stress(real) const noexcept { return Y_; }
   /// No hardening.
@@ -419,6 +469,16 @@ class orthotropic_von_mises : public quadratic_yield {
   }
 
  private:
+  // sigma^T A sigma for this criterion's sparse A.
+  real quad(const voigt::vector& s) const noexcept {
+    real f = 2.0 * (s(3) * s(3) + s(4) * s(4) + s(5) * s(5));
+    if (vm_ == von_mises_mode::deviator) {
+      const real m = (s(0) + s(1) + s(2)) / 3.0;
+      const real d0 = s(0) - m, d1 = s(1) - m, d2 = s(2) - m;
+      f += d0 * d0 + d1 * d1 + d2 * d2;  // the normal block of A: sum of the squared deviators
+    }
+    return f;
+  }
   real G_ = 0, Y_ = 0;
   von_mises_mode vm_ = von_mises_mode::material_shear;
 };
