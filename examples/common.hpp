@@ -62,6 +62,12 @@ inline hvi::energy_form energy_form_of(const std::string& name) {
   return name == "per-particle" ? hvi::energy_form::per_particle : hvi::energy_form::symmetric;
 }
 
+/// The solver's pair loop named by the --pair-loop option (gather | symmetric).
+inline hvi::pair_loop pair_loop_of(const std::string& name) {
+  require_one_of("pair-loop", name, {"gather", "symmetric"});
+  return name == "symmetric" ? hvi::pair_loop::symmetric : hvi::pair_loop::gather;
+}
+
 /// Parses the command line and runs `body`, mapping failures to the exit
 /// statuses of the convention above.
 inline int run_program(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {

@@ -111,6 +111,7 @@ struct options {
   double impactor_strength_scale = 1.0;
   bool freeze = false;
   std::string axisymmetric_form = "conservative", energy_form = "symmetric";
+  std::string pair_loop = "gather";
   std::vector<std::string> sets;
   // Run control and output (from the command line, also on restart).
   std::string csv;
@@ -124,7 +125,7 @@ struct options {
     s << "hvi-lassig-checkpoint model=" << model << " velocity=" << velocity << " thickness_mm=" << thickness_mm
       << " radius_mm=" << radius_mm << " h_mm=" << h_mm << " end_time_us=" << end_time_us
       << " max_velocity_factor=" << max_velocity_factor << " dt_min_s=" << dt_min_s << " freeze=" << (freeze ? 1 : 0)
-      << " axisymmetric_form=" << axisymmetric_form << " energy_form=" << energy_form
+      << " axisymmetric_form=" << axisymmetric_form << " energy_form=" << energy_form << " pair_loop=" << pair_loop
       << " impactor_strength_scale=" << impactor_strength_scale;
     for (const auto& kv : sets) s << " set=" << kv;
     s << "\n";
@@ -147,6 +148,7 @@ struct options {
                                        else if (k == "freeze") freeze = v == "1";
                                        else if (k == "axisymmetric_form") axisymmetric_form = v;
                                        else if (k == "energy_form") energy_form = v;
+                                       else if (k == "pair_loop") pair_loop = v;
                                        else if (k == "impactor_strength_scale") impactor_strength_scale = std::stod(v);
                                        else if (k == "set") sets.push_back(v);
                                        else return false;
@@ -227,6 +229,7 @@ int run(const Target& target_mat, const options& o, const hvi::io::json_object& 
   so.freeze_below_dt_min = o.freeze;
   so.axisymmetric = hvi_examples::axisymmetric_form_of(o.axisymmetric_form);
   so.energy = hvi_examples::energy_form_of(o.energy_form);
+  so.pairs = hvi_examples::pair_loop_of(o.pair_loop);
   solver<policies<geometry::axisymmetric, kernel::cubic_bspline, boundary::fixed_velocity>, I, Target> s(
       so, std::move(imp), std::move(tgt), bc);
   const double t_end = o.end_time_us * 1e-6, t_min = 2.0 * T / o.velocity;
@@ -291,6 +294,7 @@ int run(const Target& target_mat, const options& o, const hvi::io::json_object& 
   if (!o.csv.empty()) io::write_snapshot_csv(o.csv, s);
   io::json_object j;
   j.set("model", o.model).set("axisymmetric_form", o.axisymmetric_form).set("energy_form", o.energy_form);
+  j.set("pair_loop", o.pair_loop);
   j.set("velocity_mps", o.velocity).set("thickness_mm", o.thickness_mm);
   j.set("settings", settings).set("impactor_strength_scale", o.impactor_strength_scale);
   j.set("radius_mm", o.radius_mm).set("h_mm", o.h_mm).set("time_us", s.time() * 1e6).set("stationary", stationary);
@@ -331,6 +335,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--energy-form", o.energy_form, "energy equation: symmetric or per-particle (hvi::energy_form)")
       ->capture_default_str();
+  app.add_option("--pair-loop", o.pair_loop,
+                 "gather (default: results independent of the thread count) or symmetric (each pair once, faster; "
+                 "hvi::pair_loop)")
+      ->capture_default_str();
   app.add_option("--impactor-strength-scale", o.impactor_strength_scale,
                  "factor on the Al 1100-O impactor's yield (Y0, Ymax, Y_p; sensitivity to its unverified "
                  "Steinberg-Guinan hardening constants), 0.1-10")
@@ -351,6 +359,7 @@ int main(int argc, char** argv) {
     hvi::require_in("", "impactor-strength-scale", o.impactor_strength_scale, 0.1, 10.0);
     hvi_examples::require_one_of("axisymmetric-form", o.axisymmetric_form, {"area-mass", "conservative"});
     hvi_examples::require_one_of("energy-form", o.energy_form, {"symmetric", "per-particle"});
+    hvi_examples::require_one_of("pair-loop", o.pair_loop, {"gather", "symmetric"});
     if (o.h_mm == 0.0) o.h_mm = o.model == "DM2" ? 0.15 : 0.10;
     hvi::require_in("", "h", o.h_mm, 0.02, 1.0);
     return hvi::cards::with_composite_spec(

@@ -50,6 +50,7 @@ for k in ("bumper_perforated", "stuffing_perforated", "rear_wall_perforated"):
 expect_exit 1 "parameter expansion-gamma" "$bin/whipple_shield" --expansion-gamma ideal
 expect_exit 1 "parameter projectile-strength-scale" "$bin/whipple_shield" --projectile-strength-scale 0
 expect_exit 1 "parameter impactor-strength-scale" "$bin/lassig" --impactor-strength-scale 11
+expect_exit 1 "pair-loop" "$bin/lassig" --pair-loop both
 rm -rf "$tmp"
 
 # --json: exactly one line on stdout, a JSON object with the documented keys.

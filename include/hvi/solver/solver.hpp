@@ -5,9 +5,10 @@
 /// length, a CFL time step and a second-order explicit integrator, over a
 /// tuple of bodies of different material types.
 ///
-/// Equations (gather form: every particle sums over its own neighbours, so
-/// the loops parallelise without write conflicts and results do not depend on
-/// the thread count). With x_ij = x_i - x_j, v_ij = v_i - v_j, h_ij =
+/// Equations (written in gather form, every particle summing over its own
+/// neighbours: the default pair loop, pair_loop::gather, parallelises without
+/// write conflicts and its results do not depend on the thread count;
+/// pair_loop::symmetric evaluates each pair once and adds it to both). With x_ij = x_i - x_j, v_ij = v_i - v_j, h_ij =
 /// (h_i + h_j)/2, grad_i W_ij = W'(r_ij, h_ij) x_ij / r_ij and V_j = m_j/rho_j:
 ///
 ///   drho_i/dt = rho_i sum_j V_j v_ij . grad_i W_ij                    (continuity)

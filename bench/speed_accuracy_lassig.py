@@ -1,0 +1,119 @@
+#!/usr/bin/python3
+"""Speed-accuracy chart of the Laessig DM2 cases (issue 6 item 5): wall time
+against the error against experiment, one point per resolution.
+
+Cases (issue 6): DM2 on 15 mm HB26 at 3100 m/s, error of `v_res_mps` against
+the experiment's residual velocity, and at 6591 m/s, error of `v_front_mps`
+against the experiment's debris-cloud velocity (the experiment could not
+tell impactor and target fragments apart there), both from
+../shared/data/lassig2014_hb26_experiments.csv. Each run is
+
+    lassig --model DM2 --velocity V --h H --radius R --json --quiet
+
+to its stopping criterion or --end-time (default 40 us here, to keep the
+sweep under half an hour; the CSV says which runs were stationary). Error = |hvi - experiment| /
+experiment. A run that does not perforate has v_res = 0: error 100% at
+3100 m/s, where the experiment perforated.
+
+    /usr/bin/python3 bench/speed_accuracy_lassig.py [--exe build/examples/lassig]
+        [--h 0.5 0.35 0.25] [--radius 20] [--end-time 40] [--out bench/speed_accuracy_lassig]
+    /usr/bin/python3 bench/speed_accuracy_lassig.py --from-csv   # redraw only
+
+writes OUT.csv (case, v0_mps, h_mm, radius_mm, particles, steps, wall_s,
+measured_mps, experiment_mps, error, perforated, ...) and OUT.png. lassig's
+DM2 default, h = 0.15 mm (the thesis' resolution), is marked when it is in
+the sweep; the default sweep stops at 0.25 mm (an h = 0.15 mm run to 100 us
+takes hours on 2 cores). Wall times are of one run each: quote ratios from
+one sweep.
+"""
+import argparse
+import csv
+import json
+import os
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+EXPERIMENTS = os.path.join(HERE, "..", "..", "shared", "data", "lassig2014_hb26_experiments.csv")
+CASES = ((3100.0, "v_res_mps"), (6591.0, "v_front_mps"))
+
+
+def experiments(path):
+    with open(path) as f:
+        rows = [l for l in f if not l.startswith("#")]
+    return {float(r["v0_mps"]): float(r["v_res_mps"]) for r in csv.DictReader(rows)}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--exe", default="build/examples/lassig")
+    ap.add_argument("--h", type=float, nargs="+", default=[0.5, 0.35, 0.25])
+    ap.add_argument("--radius", type=float, default=20.0)
+    ap.add_argument("--end-time", type=float, default=40.0, help="latest end of a run [us] (lassig's default is 100)")
+    ap.add_argument("--default-h", type=float, default=0.15)
+    ap.add_argument("--experiments", default=EXPERIMENTS)
+    ap.add_argument("--out", default="bench/speed_accuracy_lassig")
+    ap.add_argument("--from-csv", action="store_true", help="redraw OUT.png from OUT.csv without running")
+    a = ap.parse_args()
+    if a.from_csv:
+        with open(a.out + ".csv") as f:
+            rows = list(csv.DictReader(f))
+        draw(rows, a)
+        return
+    exp = experiments(a.experiments)
+    rows = []
+    for v0, key in CASES:
+        for h in sorted(a.h, reverse=True):
+            cmd = [a.exe, "--model", "DM2", "--velocity", str(v0), "--h", str(h), "--radius", str(a.radius),
+                   "--end-time", str(a.end_time), "--json", "--quiet"]
+            print("running", " ".join(cmd), file=sys.stderr, flush=True)
+            d = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+            ref = exp[v0]
+            rows.append(dict(case=key, v0_mps=v0, h_mm=h, radius_mm=a.radius, end_time_us=a.end_time, time_us=d["time_us"],
+                             stationary=str(d["stationary"]).lower(), particles=d["particles"], steps=d["steps"],
+                             wall_s=d["wall_s"], measured_mps=d[key], experiment_mps=ref,
+                             error=abs(d[key] - ref) / ref, perforated=str(d["perforated"]).lower()))
+            print("  %s = %.0f m/s (experiment %.0f), %d particles, %d steps, %.1f s" %
+                  (key, d[key], ref, d["particles"], d["steps"], d["wall_s"]), file=sys.stderr, flush=True)
+            write(rows, a.out + ".csv")
+    draw(rows, a)
+
+
+def write(rows, path):
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+
+
+def draw(rows, a):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for v0, key in CASES:
+        pts = sorted((float(r["wall_s"]), float(r["error"]), float(r["h_mm"])) for r in rows if float(r["v0_mps"]) == v0)
+        if not pts:
+            continue
+        ax.plot([p[0] for p in pts], [100 * p[1] for p in pts], "o-", label="DM2 %.0f m/s: %s" % (v0, key))
+        for w, e, h in pts:
+            ax.annotate("h=%g" % h, (w, 100 * e), textcoords="offset points", xytext=(4, 4), fontsize=8)
+            if abs(h - a.default_h) < 1e-9:
+                ax.plot([w], [100 * e], "s", ms=12, mfc="none", mec="k")
+    ax.set_xscale("log")
+    ax.set_xlabel("wall time of the run [s] (one run each, 2 threads)")
+    ax.set_ylabel("error against experiment [%]")
+    have_default = any(abs(float(r["h_mm"]) - a.default_h) < 1e-9 for r in rows)
+    note = ("square: h = %g mm, lassig's DM2 default (the thesis' resolution)" % a.default_h if have_default else
+            "lassig's DM2 default h = %g mm (the thesis' resolution) is not in this sweep" % a.default_h)
+    ax.set_title("Laessig HB26 15 mm, DM2: speed against accuracy\n(%s)" % note, fontsize=10)
+    ax.axhline(10, color="grey", ls=":", lw=1)
+    ax.text(ax.get_xlim()[0], 10.5, " issue 5 target: 10%", fontsize=8, color="grey")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(a.out + ".png", dpi=120)
+    print("wrote", a.out + ".png", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()
