@@ -43,6 +43,10 @@
 //  - rear_spall_mass_kg: target material behind the rear face moving forward.
 // Numerics: 2D axisymmetric with --axisymmetric-form conservative and
 // --energy-form symmetric by default (as whipple_shield), since 2026-12-13.
+// --pair-loop symmetric (hvi::pair_loop; default gather, whose results do not
+// depend on the thread count) evaluates each pair once: DM2 3100 m/s at
+// h = 0.25 mm, radius 20 mm, 40 us took 47.8 s against 78.1 s (1.63x) with
+// v_front and px_impactor equal to 1e-10.
 // Measured at h = 0.5 mm, radius 10 mm, end 40 us (capped = kinetic energy
 // the velocity cap removed; the impact energy is 1.5 kJ at 3100 m/s, 6.6 kJ
 // at 6591 m/s):

@@ -477,14 +477,15 @@ namespace {
 // term (pressure, deviator, viscosity, XSPH, artificial stress, velocity
 // gradient) is non-zero; `shift` moves them along x (axisymmetric: along z).
 template <int D>
-std::pair<body<D, elastic>, body<D, cards::metal_hydro>> random_pair_scene(double dx) {
+std::pair<body<D, elastic>, body<D, cards::metal_hydro>> random_pair_scene(double dx, int k = 1) {
   body<D, elastic> a("a", cards::c45());
   body<D, cards::metal_hydro> b("b", cards::as_hydro(cards::c45()));
-  vec<D> lo = vec<D>::Zero(), hi = vec<D>::Constant(10 * dx), lo2 = vec<D>::Zero(), hi2 = vec<D>::Constant(10 * dx);
+  // Two boxes of 6k x 10k (x 10k) spacings side by side along x.
+  vec<D> lo = vec<D>::Zero(), hi = vec<D>::Constant(10 * k * dx), lo2 = vec<D>::Zero(), hi2 = vec<D>::Constant(10 * k * dx);
   lo[0] = 0.0;
-  hi[0] = 6 * dx;
-  lo2[0] = 6 * dx;
-  hi2[0] = 12 * dx;
+  hi[0] = 6 * k * dx;
+  lo2[0] = 6 * k * dx;
+  hi2[0] = 12 * k * dx;
   scene::fill_box(a, lo, hi, dx, vec<D>(vec<D>::Zero()), 1.3 * dx);
   scene::fill_box(b, lo2, hi2, dx, vec<D>(vec<D>::Zero()), 1.3 * dx);
   lcg u;
@@ -591,4 +592,34 @@ TEST_CASE("the symmetric pair loop gives the gather loop's rates", "[solver][pai
     o.axisymmetric = axisymmetric_form::area_mass;
     compare_pair_loops<geometry::axisymmetric>(o, [&] { return random_pair_scene<2>(dx); });
   }
+}
+
+TEST_CASE("the symmetric pair loop works inside an outer parallel region (one thread per solver)", "[solver][pairs]") {
+  // Each outer thread steps its own solver; the inner parallel regions then
+  // get one thread while omp_get_max_threads() may say more. Before the fix
+  // the symmetric loop summed buffers that the single thread never filled.
+  const double dx = 1e-4;
+  sph_options o;
+  o.pairs = pair_loop::symmetric;
+  auto run = [&] {
+    auto [a, b] = random_pair_scene<2>(dx, 5);  // 3000 particles: above the solver's parallel threshold
+    solver<policies<geometry::planar_2d>, elastic, cards::metal_hydro> s(o, std::move(a), std::move(b));
+    s.rates();
+    return s.get<0>().a;
+  };
+  const auto ref = run();
+  std::vector<std::vector<vec<2>>> got(2);
+#ifdef _OPENMP
+#pragma omp parallel for num_threads(2) schedule(static)
+#endif
+  for (int k = 0; k < 2; ++k) got[static_cast<std::size_t>(k)] = run();
+  double scale = 0, worst = 0;
+  for (const auto& x : ref) scale = std::max(scale, x.norm());
+  for (const auto& g : got) {
+    REQUIRE(g.size() == ref.size());
+    for (std::size_t i = 0; i < g.size(); ++i) worst = std::max(worst, (g[i] - ref[i]).norm() / scale);
+  }
+  INFO("largest acceleration difference, relative: " << worst);
+  CHECK(scale > 0.0);
+  CHECK(worst < 1e-12);  // measured 1.1e-16 (one thread inside against two outside: rounding)
 }

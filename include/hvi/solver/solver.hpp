@@ -1190,11 +1190,16 @@ class solver {
 #endif
     if (sym_buf_.size() != static_cast<std::size_t>(T)) sym_buf_.assign(static_cast<std::size_t>(T), {});
     const auto& lists = nb_.lists();
+    // The team may be smaller than T (a solver stepped inside an outer
+    // parallel region gets one thread): only the team's buffers are filled
+    // and summed.
+    int team = 1;
 #pragma omp parallel num_threads(T)
     {
       int t = 0;
 #ifdef _OPENMP
       t = omp_get_thread_num();
+      if (t == 0) team = omp_get_num_threads();
 #endif
       auto& buf = sym_buf_[static_cast<std::size_t>(t)];
       buf.assign(N, accum{});
@@ -1203,7 +1208,7 @@ class solver {
       }
       (std::make_index_sequence<n_bodies>{});
     }
-    [&]<std::size_t... A>(std::index_sequence<A...>) { (sym_finish_of<A>(T), ...); }
+    [&]<std::size_t... A>(std::index_sequence<A...>) { (sym_finish_of<A>(team), ...); }
     (std::make_index_sequence<n_bodies>{});
   }
 
