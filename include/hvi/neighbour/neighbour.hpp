@@ -147,7 +147,8 @@ inline constexpr std::ptrdiff_t parallel_threshold = 256;
 /// `out.indices`. Each query's list depends only on the query, so the result
 /// is identical for any number of threads and any schedule. (An earlier
 /// version ran every query twice, once to count and once to write: the
-/// search was 13% of a 2D step, bench/PYSPH.md.)
+/// search and fill were 15% of a step of the PySPH scene, now 10%,
+/// bench/PYSPH.md.)
 /// \throws std::logic_error if a repeated query gives a different count (a
 ///         non-deterministic `visit`, i.e. a bug).
 template <class Visit>

@@ -212,7 +212,8 @@ enum class axisymmetric_form { conservative, area_mass };
 ///  - symmetric: every pair of real particles is evaluated once (kernel,
 ///    viscosity, the shared products) and its terms are added to both
 ///    particles, through one accumulator buffer per thread over all real
-///    particles (memory: threads x particles x (6 + D + D^2) doubles).
+///    particles (memory: threads x particles x (2D + D^2 + 5) doubles, D the
+///    dimension).
 ///    Faster (bench/PYSPH.md), and reproducible run to run for a fixed
 ///    thread count, but the sums' order, and so their last bits, depend on
 ///    the thread count. The same equations: the two loops agree to rounding
@@ -1419,8 +1420,8 @@ class solver {
   template <bool Same, bool Ghost, class BodyA, class BodyB, class Span>
   void pair_sum(const BodyA& ba, std::size_t i, const BodyB& bb, std::size_t block_lo, std::size_t block_hi, const Span& nbrs,
                 accum& acc_out, const mat<D>* Ri, const mat<D>* Rb) const {
-    // Sums go into a local copy, so that the compiler may keep them in
-    // registers (a caller's accum may alias the bodies' arrays).
+    // Sums go into a local copy, which cannot alias the bodies' arrays (no
+    // measurable speed difference on the PySPH scene, bench/PYSPH.md).
     accum acc = acc_out;
     const auto lo = static_cast<std::uint32_t>(block_lo);
     const auto hi = static_cast<std::uint32_t>(block_hi);
