@@ -296,6 +296,9 @@ void BM_composite(benchmark::State& bs) {
 BENCHMARK(BM_composite<cards::dm0>)->Name("BM_composite/DM0");
 BENCHMARK(BM_composite<cards::dm1>)->Name("BM_composite/DM1");
 BENCHMARK(BM_composite<cards::dm2>)->Name("BM_composite/DM2");
+// DM2 before the 2026-12-13 formulation decisions (von Mises on the material
+// shears, no kinking): the card the earlier ratios were measured on.
+BENCHMARK(BM_composite<cards::dm2_thesis>)->Name("BM_composite/DM2_thesis");
 BENCHMARK(BM_composite<cards::im1>)->Name("BM_composite/IM1");
 BENCHMARK(BM_composite<cards::im4>)->Name("BM_composite/IM4");
 BENCHMARK(BM_composite<cards::kfrp>)->Name("BM_composite/KFRP");

@@ -50,14 +50,14 @@ int main(int argc, char** argv) {
   std::string csv;
   bool json = false;
   app.add_option("--material", material, "composite card: DM0 DM1 DM2 IM1 IM2 IM3 IM4 KFRP HB26T")->required();
-  app.add_option("--test", o.test, "in-plane-tension | in-plane-shear | through-thickness-shear | "
-                                   "through-thickness-compression")
+  app.add_option("--test", o.test, "in-plane-tension | in-plane-compression | in-plane-shear | "
+                                   "through-thickness-shear | through-thickness-compression")
       ->required()
-      ->check(CLI::IsMember({"in-plane-tension", "in-plane-shear", "through-thickness-shear",
+      ->check(CLI::IsMember({"in-plane-tension", "in-plane-compression", "in-plane-shear", "through-thickness-shear",
                              "through-thickness-compression"}));
   app.add_option("--rate", o.rate, "engineering strain rate [1/s] (default 1000)");
   app.add_option("--max-strain", max_strain,
-                 "end strain (default 0.04 in-plane tension, 0.2 through-thickness compression, 0.6 shear)");
+                 "end strain (default 0.04 in-plane tension and compression, 0.2 through-thickness compression, 0.6 shear)");
   app.add_option("--length", length_mm, "characteristic length of the softening model [mm] (default 1)");
   app.add_option("--steps", o.steps, "number of load steps (default 4000)");
   app.add_option("--set", sets, "override a card constant, NAME=VALUE (describe() keys, SI)");
@@ -69,7 +69,9 @@ int main(int argc, char** argv) {
     hvi::require_in("", "steps", static_cast<double>(o.steps), 10.0, 1e7);
     o.length = length_mm * 1e-3;
     if (max_strain < 0.0) {
-      o.max_strain = o.test == "in-plane-tension" ? 0.04 : (o.test == "through-thickness-compression" ? 0.2 : 0.6);
+      o.max_strain = o.test == "in-plane-tension" || o.test == "in-plane-compression"
+                         ? 0.04
+                         : (o.test == "through-thickness-compression" ? 0.2 : 0.6);
     } else {
       o.max_strain = hvi::require_in("", "max-strain", max_strain, 1e-6, 0.9);
     }

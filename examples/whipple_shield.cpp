@@ -161,7 +161,11 @@
 //   DM1        --      numerical runaway: 11 MJ removed by the velocity cap,
 //                      176 frozen with -385 kJ of internal energy, "rear wall
 //                      perforated" -- not a result.
-// (wall: two runs side by side on the shared 2-core machine; the DM2 default alone on the idle machine: 8 min 22 s.) DM2 and KFRP
+//   DM2 (2026-12-13: von Mises inactive, in-plane kinking at 12 MPa;
+//        tests/data/composite_design.md "DM2 after the Laessig runs")
+//              perf.   perf. (own fragments)  not perf.   +0.19%   0           71 (0.259 g)      513 s
+// (wall: two runs side by side on the shared 2-core machine; the DM2 default alone on the idle machine: 8 min 22 s
+// before the 2026-12-13 DM2 change; after it 513 s, 67 012 steps, beside other jobs.) DM2 and KFRP
 // agree with the thesis on every flag, with energy kept to about 1%. DM1's
 // Chen-yield stuffing oscillates without bound, as in the Lassig scene and
 // the material-point test (issue notes): its result is not physical.

@@ -550,3 +550,113 @@ TEST_CASE("composites: every card's stiffness and yield matrix have the orthotro
   M(0, 4) = 1e-300;
   CHECK_FALSE(voigt::is_orthotropic_pattern(M));
 }
+
+// hvi's DM2 decisions of 2026-12-13 (composites.hpp dm2_spec(),
+// composite_design.md "DM2 after the Laessig runs").
+TEST_CASE("composites: DM2's inactive von Mises lets the card's shear failure stresses be reached",
+          "[composites][unit_cube]") {
+  // Through-thickness shear (Voigt 12): the card's Maximum Shear Stress 12 is
+  // 156 MPa. Elastic at G12 = 2 GPa up to it, then the 12 direction fails.
+  const auto s = cube(cards::dm2(), "through-thickness-shear", 0.2);
+  double at = 0;
+  CHECK(peak(s, &at) == Approx(156e6).epsilon(2e-3));
+  CHECK(at == Approx(156e6 / 2e9).epsilon(5e-3));
+  CHECK(s.back().damage == 1.0);
+  CHECK(std::abs(s.back().stress) < 1e3);
+  // The material-shear reading (the thesis card as hvi read it before) caps
+  // it at Y / sqrt(3) = 5.77 MPa and never fails.
+  const auto t = cube(cards::build(cards::dm2_thesis_spec()), "through-thickness-shear", 0.2);
+  CHECK(peak(t) == Approx(10e6 / std::sqrt(3.0)).epsilon(1e-3));
+  CHECK(t.back().damage == 0.0);
+  // An unknown mode is a named parameter error.
+  auto spec = cards::dm2_spec();
+  cards::set(spec, "von_mises_mode", 3);
+  CHECK_THROWS_WITH(cards::build(spec), Contains("von_mises_mode"));
+}
+
+TEST_CASE("composites: in-plane kinking caps uniaxial in-plane compression at the kink stress", "[composites][unit_cube]") {
+  const auto k = cube(cards::dm2(), "in-plane-compression", 0.04, 4000);
+  // Elastic at E22 = 51.1 GPa up to 12 MPa (strain 2.3e-4), then flat.
+  CHECK(stress_at(k, 1e-4) == Approx(51.1e9 * 1e-4).epsilon(0.01));
+  CHECK(stress_at(k, 0.001) == Approx(12e6).epsilon(1e-6));
+  CHECK(k.back().stress == Approx(12e6).epsilon(1e-6));
+  CHECK(k.back().damage == 0.0);
+  // Without it (the thesis card) the compression is elastic: 2.1 GPa at 4%.
+  auto spec = cards::dm2_spec();
+  cards::set(spec, "in_plane_kink_stress_Pa", 0.0);
+  const auto e = cube(cards::build(spec), "in-plane-compression", 0.04, 4000);
+  CHECK(e.back().stress > 2.0e9);
+  // Negative is a named parameter error.
+  cards::set(spec, "in_plane_kink_stress_Pa", -1.0);
+  CHECK_THROWS_WITH(cards::build(spec), Contains("in_plane_kink_stress_Pa"));
+}
+
+TEST_CASE("composites: kinking bounds fibre-direction compression against the confinement, not the pressure",
+          "[composites][failure]") {
+  // Equal compressive strains in all three directions (10%): the stiff
+  // fibres carry 4 GPa more than the through-thickness direction without
+  // kinking; with it they end within X_c of sigma_11, which stays a GPa
+  // compression. A through-thickness shock (uniaxial strain) is nearly
+  // untouched: the card's nu12 = 0.013 and nu31 = 0.5 make sigma_22 and
+  // sigma_33 differ by 114 MPa at 10%, and kinking only brings them within
+  // X_c. (The kink stress does not rise with confinement here; real
+  // laminates' does. composite_design.md.)
+  auto spec = cards::dm2_spec();
+  cards::set(spec, "in_plane_kink_stress_Pa", 0.0);
+  const auto off = cards::build(spec);
+  const auto on = cards::dm2();
+  const double xc = on.kink_stress;
+  REQUIRE(xc == 12e6);
+  for (const bool triaxial : {true, false}) {
+    auto a = off.initial_state(), b = on.initial_state();
+    mat3 dE = mat3::Zero();
+    dE(0, 0) = -5e-4;
+    if (triaxial) dE(1, 1) = dE(2, 2) = -5e-4;
+    for (int i = 0; i < 200; ++i) {
+      off.update_increment(a, dE, mat3::Zero(), 1e-3);
+      on.update_increment(b, dE, mat3::Zero(), 1e-3);
+    }
+    INFO((triaxial ? "triaxial" : "uniaxial strain") << ": sigma = " << b.stress.transpose()
+                                                      << ", without kinking " << a.stress.transpose());
+    CHECK(std::abs(b.stress(1) - b.stress(2)) <= xc * (1 + 1e-6));
+    if (triaxial) {
+      CHECK(a.stress(1) - a.stress(0) < -3e9);
+      CHECK(b.stress(0) < -5e9);
+      CHECK(b.stress(1) - b.stress(0) >= -xc * (1 + 1e-6));
+      CHECK(b.stress(2) - b.stress(0) >= -xc * (1 + 1e-6));
+    } else {
+      CHECK(std::abs(a.stress(1) - a.stress(2)) > 0.1e9);
+      CHECK(b.stress(0) == Approx(a.stress(0)).epsilon(5e-3));
+    }
+  }
+}
+
+TEST_CASE("composites: kinking dissipates (a closed in-plane strain cycle does positive work)", "[composites][failure]") {
+  // Uniaxial strain along 22 (the other directions held): compress 2%, come
+  // back. Elastic (no kinking) returns the work; with kinking the loop
+  // encloses positive work, and the stress stays within X_c of the
+  // confinement on the way in.
+  for (const double xc : {0.0, 12e6}) {
+    auto spec = cards::dm2_spec();
+    cards::set(spec, "in_plane_kink_stress_Pa", xc);
+    const auto m = cards::build(spec);
+    auto st = m.initial_state();
+    mat3 dE = mat3::Zero();
+    double work = 0.0, worst = 0.0;
+    for (int i = 0; i < 400; ++i) {
+      dE(1, 1) = i < 200 ? -1e-4 : 1e-4;
+      const double rho = st.rho;
+      const auto r = m.update_increment(st, dE, mat3::Zero(), 1e-3);
+      work += r.de * 0.5 * (rho + st.rho);  // per unit volume
+      if (i < 200) worst = std::max(worst, std::max(st.stress(0), st.stress(2)) - st.stress(1));
+    }
+    INFO("X_c = " << xc << ": loop work " << work << " J/m^3, largest confinement excess " << worst << " Pa");
+    if (xc == 0.0) {
+      CHECK(std::abs(work) < 1e-3 * 0.5 * 51.1e9 * 0.02 * 0.02);
+      CHECK(worst > 0.5e9);
+    } else {
+      CHECK(work > 0.5 * xc * 0.02);  // at least half the rigid-plastic loop X_c * 2%
+      CHECK(worst <= xc * (1 + 1e-6));
+    }
+  }
+}

@@ -115,7 +115,8 @@ struct orthotropic_result {
   real depsbar_p = 0;          ///< effective plastic strain increment
   real plastic_work = 0;       ///< plastic work per unit volume [J/m^3]
   real damage = 0;             ///< largest damage of any direction after the step (0..1)
-  bool yielded = false;        ///< the strength policy returned the stress
+  bool yielded = false;        ///< the strength policy (or the in-plane kinking cap) returned the stress
+  bool kinked = false;         ///< the in-plane kinking cap (orthotropic_material::kink_stress) acted
   bool converged = true;       ///< the return mapping converged
   int iterations = 0;          ///< cutting-plane iterations of the return mapping (0: elastic)
 };
@@ -137,6 +138,24 @@ struct orthotropic_material {
   Failure failure;                         ///< failure policy
   real cv = 0;                             ///< specific heat [J/(kg K)]
   real T0 = 0;                             ///< reference temperature [K]
+  /// In-plane compressive kinking stress X_c [Pa]; 0 (default): none.
+  ///
+  /// hvi's addition, not in the thesis (tests/data/composite_design.md,
+  /// "In-plane kinking"). Fibre-direction (22, 33) compression of a cross-ply
+  /// UHMWPE laminate is limited by micro-buckling of the plies at a few MPa
+  /// (Attwood et al. 2014), while the thesis' material-stress cards (DM2,
+  /// IM1-IM4) fail normal directions in tension only and leave in-plane
+  /// compression elastic at E22 = 51 GPa without limit. Criterion, on the
+  /// effective material-frame stress after the strength return: for d = 22,
+  /// 33 (not open), sigma_dd - min(0, sigma_jj) >= -X_c, where j is the
+  /// least compressed other closed normal direction (none: no kinking).
+  /// Hydrostatic and uniaxial-strain through-thickness states (sigma_22 =
+  /// sigma_33 >= sigma_11) never kink. Beyond it the elastic strain flows
+  /// plastically along e_d - e_j (shortening d, lengthening j: trace-free,
+  /// so the volume stays kinematic, and the plastic work
+  /// (sigma_jj - sigma_dd) dlambda is positive), perfectly plastic: the
+  /// compression in excess of the confinement stays at X_c.
+  real kink_stress = 0;
 
   /// Reference density [kg/m^3].
   real rho0() const noexcept { return coupling.rho0(); }
@@ -197,6 +216,9 @@ struct orthotropic_material {
       const real shift = (ret.stress(0) + ret.stress(1) + ret.stress(2)) / 3.0 + coupling.eos().evaluate(rho_solid, e_pred).p;
       for (int d = 0; d < 3; ++d) ret.stress(d) -= shift;
     }
+    // 2c: in-plane kinking (hvi's addition, see `kink_stress`).
+    voigt::vector eps_el = eps_trial - ret.deps_p;
+    const bool kinked = kink_stress > 0.0 && kink(ret.stress, eps_el, open, any_failed);
     voigt::vector nominal = failure.apply(s.failure, ret.stress, de_el, coupling.stiffness(), L_char);
     for (int d = 0; d < 3; ++d)
       if (open[d] > 0.0) nominal(d) = 0.0;
@@ -216,7 +238,7 @@ struct orthotropic_material {
       eff(i) -= dp;
       if (nom(i) != 0.0) nom(i) -= dp;
     }
-    s.eps_d = eps_trial - ret.deps_p;
+    s.eps_d = eps_el;
     s.epsbar_p += ret.depsbar_p;
     s.stress_eff = eff;
     s.stress = nom;
@@ -227,11 +249,71 @@ struct orthotropic_material {
     r.stress = s.stress_global();
     r.depsbar_p = ret.depsbar_p;
     r.plastic_work = ret.plastic_work;
-    r.yielded = ret.yielded;
+    r.yielded = ret.yielded || kinked;
+    r.kinked = kinked;
     r.converged = ret.converged;
     r.iterations = ret.iterations;
     r.damage = s.failure.max_damage();
     return r;
+  }
+
+  /// Step 2c of update_increment: returns `sig` (the effective stress of
+  /// elastic strain `eps`, with the step-2b mean when `failed`) onto the
+  /// kinking limit of `kink_stress` by plastic flow of `eps`; true if it
+  /// flowed. Only closed directions (open[d] == 0) kink or take the
+  /// lengthening: an open one carries nothing, and a point with one closed
+  /// normal direction left has no other closed direction to flow into.
+  /// Each iteration is exact for the direction pair it picks (the stress is
+  /// affine in eps); at most 8, stopping when the violation does not fall.
+  bool kink(voigt::vector& sig, voigt::vector& eps, const std::array<real, 3>& open, bool failed) const {
+    const auto& C = coupling.stiffness();
+    // The violation of direction d against its confinement: the least
+    // compressed other closed normal stress (an open direction is ignored:
+    // the solid's pressure, step 2b, confines across it).
+    auto violation = [&](const voigt::vector& t, int d, int& j, bool& confined) {
+      j = -1;
+      real sj = -std::numeric_limits<real>::infinity();
+      for (int k = 0; k < 3; ++k) {
+        if (k == d || open[k] > 0.0) continue;
+        if (t(k) > sj) sj = t(k), j = k;
+      }
+      confined = sj < 0.0;
+      return std::min(0.0, sj) - kink_stress - t(d);
+    };
+    bool any = false;
+    real last = std::numeric_limits<real>::infinity();
+    for (int it = 0; it < 8; ++it) {
+      int dk = -1, jk = -1;
+      bool conf_k = false;
+      real worst = 0.0;
+      for (int d = 1; d < 3; ++d) {
+        if (open[d] > 0.0) continue;
+        int j;
+        bool confined;
+        const real v = violation(sig, d, j, confined);
+        if (j >= 0 && v > worst) worst = v, dk = d, jk = j, conf_k = confined;
+      }
+      if (dk < 0 || !(worst > 1e-9 * kink_stress) || !(worst < 0.999 * last)) break;
+      last = worst;
+      // Normal stress per unit flow along n = e_d - e_j of the elastic
+      // strain: C n (the orthotropic C has no normal-shear coupling), less
+      // its mean when step 2b fixes the mean. Exact: the stress is affine in
+      // eps at fixed density and energy.
+      real g[3];
+      for (int k = 0; k < 3; ++k) g[k] = C(k, dk) - C(k, jk);
+      if (failed) {
+        const real m = (g[0] + g[1] + g[2]) / 3.0;
+        for (real& x : g) x -= m;
+      }
+      const real rate = conf_k ? g[dk] - g[jk] : g[dk];
+      if (!(rate > 0.0)) break;
+      const real dl = worst / rate;
+      eps(dk) += dl;
+      eps(jk) -= dl;
+      for (int k = 0; k < 3; ++k) sig(k) += dl * g[k];
+      any = true;
+    }
+    return any;
   }
 
   /// Squared wave speed for a time step at a state [m^2/s^2].
@@ -251,6 +333,7 @@ struct orthotropic_material {
     coupling.eos().describe(out);
     out.set("specific_heat_JkgK", cv);
     out.set("reference_temperature_K", T0);
+    out.set("in_plane_kink_stress_Pa", kink_stress);
     strength.describe(out);
     failure.describe(out);
   }
@@ -259,7 +342,7 @@ struct orthotropic_material {
 
 /// Options of a unit-cube path (see run_unit_cube).
 struct unit_cube_options {
-  std::string test;       ///< in-plane-tension | in-plane-shear | through-thickness-shear | through-thickness-compression
+  std::string test;       ///< in-plane-tension | in-plane-compression | in-plane-shear | through-thickness-shear | through-thickness-compression
   double rate = 1000.0;   ///< engineering strain rate [1/s] (only sets dt: the model is rate-independent)
   double max_strain = 0.0; ///< end engineering strain (shear: gamma)
   double length = 1e-3;   ///< characteristic length of the softening model [m]
@@ -293,7 +376,8 @@ std::vector<unit_cube_sample> run_unit_cube(const M& m, const unit_cube_options&
   else if (o.test == "in-plane-shear") load = 3, shear = true;
   else if (o.test == "through-thickness-shear") load = 5, shear = true;
   else if (o.test == "through-thickness-compression") load = 0, sense = -1.0;
-  else throw parameter_error("test", "parameter test = '" + o.test + "' is not a unit-cube test; valid: in-plane-tension, in-plane-shear, through-thickness-shear, through-thickness-compression");
+  else if (o.test == "in-plane-compression") load = 1, sense = -1.0;
+  else throw parameter_error("test", "parameter test = '" + o.test + "' is not a unit-cube test; valid: in-plane-tension, in-plane-compression, in-plane-shear, through-thickness-shear, through-thickness-compression");
   int lat[3], nl = 0;
   for (int i = 0; i < 3; ++i) {
     if (i != load) lat[nl++] = i;

@@ -383,8 +383,13 @@ class chen_yield : public quadratic_yield {
 
 /// Which stresses the von Mises criterion of a composite card sees.
 enum class von_mises_mode : int {
-  material_shear = 0,  ///< sqrt(3 (s23^2 + s31^2 + s12^2)) (default, composite_design.md)
-  deviator = 1         ///< the literal von Mises stress of the full deviator
+  material_shear = 0,  ///< sqrt(3 (s23^2 + s31^2 + s12^2)) (composite_design.md)
+  deviator = 1,        ///< the literal von Mises stress of the full deviator
+  /// The criterion is evaluated and reported but never returns the stress:
+  /// the card's material-stress failure bounds the stresses instead (hvi's
+  /// DM2 default since 2026-12-13; why in composite_design.md, "DM2's von
+  /// Mises after the Laessig runs").
+  inactive = 2
 };
 
 /// Elastic-perfectly plastic von Mises for orthotropic material points (DM2,
@@ -407,6 +412,11 @@ class orthotropic_von_mises : public quadratic_yield {
     require_in(owner, "yield_stress_Pa", Y, 0.0, 1e12);
     v.vm_ = m;
     v.A_.setZero();
+    if (m != von_mises_mode::material_shear && m != von_mises_mode::deviator && m != von_mises_mode::inactive)
+      throw parameter_error(detail::qualify(owner, "von_mises_mode"),
+                            "parameter " + detail::qualify(owner, "von_mises_mode") + " = " +
+                                std::to_string(static_cast<int>(m)) +
+                                " is not a von Mises mode; valid: 0 (material shears), 1 (full deviator), 2 (inactive)");
     if (m == von_mises_mode::deviator) {
       // (2/3) sigma_bar^2 = (1/3) sum (s_ii - s_jj)^2 + 2 (shears^2).
       v.A_.topLeftCorner<3, 3>() << 2.0 / 3, -1.0 / 3, -1.0 / 3, -1.0 / 3, 2.0 / 3, -1.0 / 3, -1.0 / 3, -1.0 / 3,
@@ -456,8 +466,15 @@ class orthotropic_von_mises : public quadratic_yield {
   real flow_stress(real) const noexcept { return Y_; }
   /// No hardening.
   real hardening(real) const noexcept { return 0.0; }
-  /// One return mapping.
+  /// One return mapping (von_mises_mode::inactive: the trial stress,
+  /// unchanged, with its effective stress in sigma_bar_trial).
   return_result update(const voigt::vector& trial, const voigt::matrix& C, real epsbar) const noexcept {
+    if (vm_ == von_mises_mode::inactive) {
+      return_result r;
+      r.stress = trial;
+      r.sigma_bar_trial = effective_stress(trial);
+      return r;
+    }
     return return_map(trial, C, epsbar, *this);
   }
   /// Writes shear_modulus_Pa, yield_stress_Pa, von_mises_mode.

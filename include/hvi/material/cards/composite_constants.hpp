@@ -236,6 +236,10 @@ inline const std::vector<transcription_decision>& transcription_decisions() {
        "softening or Material Stress", "as the tables", decision::keep,
        "the text of Sections 7.1 and 7.2 swaps the words strength and failure; Sections 4.1.3, 4.1.4 and all "
        "tables agree with the table reading"},
+      {"DM2", "Yield Stress (Von Mises)", "1.0e4 kPa", "1.0e4 kPa, reported, not applied (von_mises_mode 2)", decision::reinterpret,
+       "a perfectly plastic 10 MPa cap on the material shears (hvi's earlier reading) keeps them at 5.8 MPa, below the card's 120-156 MPa shear failure stresses, so shear failure never happens; the thesis' DM2 does fail in through-thickness shear (Section 7.2.2: the coupling of that failure changes v_res twofold) and is insensitive to Y = 10 -> 150 MPa (Section 11.2.1), which only a criterion that never caps below the failure stresses reproduces; hvi's capped reading rebounded the Laessig sphere at 3100 m/s at both Y"},
+      {"DM2", "in-plane compressive strength", "absent", "12 MPa (in_plane_kink_stress_Pa)", decision::fill,
+       "the material-stress model fails normal directions in tension only, so the table leaves in-plane compression elastic at E22 = 51 GPa (-15 GPa stored in Laessig target particles); 12 MPa is the ply micro-buckling strength Attwood, Fleck, Wadley and Deshpande (Int. J. Solids Struct. 2015) measured for the UHMWPE laminate grade of about 1.5 MPa shear strength (3 MPa for 0.5 MPa); taking that grade for HB26 is an assumption"},
       {"IM1", "Yield Stress (Von Mises)", "blank", "2.0e4 kPa", decision::fill,
        "blank in Table A.2 and not stated in the text; taken from Table A.3 (IM2-4), the same parameter set "
        "based on [15] with orthotropic post-failure; DM2 uses 1.0e4 kPa. An assumption"},

@@ -52,7 +52,10 @@ using composite_polynomial_chen =
 struct formulation {
   int chen_pressure_mode = 3;  ///< strength::pressure_mode: 0 tension-only, 1 deviator, 2 total, 3 confinement (default)
   int master_extension = 0;    ///< strength::master_extension: 0 linear, 1 flat
-  int von_mises_mode = 0;      ///< strength::von_mises_mode: 0 material-frame shears, 1 full deviator
+  int von_mises_mode = 0;      ///< strength::von_mises_mode: 0 material-frame shears, 1 full deviator, 2 inactive
+  /// orthotropic_material::kink_stress [Pa]: in-plane compressive kinking
+  /// stress, 0 none (the thesis' cards; dm2_spec() sets hvi's DM2 value).
+  double in_plane_kink_stress_Pa = 0.0;
 };
 
 /// A data card with its formulation switches, as `set()` edits it.
@@ -73,6 +76,11 @@ inline std::array<real, 6> strengths_si(const data::failure_stresses& s) {
 
 inline int mode_in(std::string_view owner, std::string_view name, int v, int hi) {
   return static_cast<int>(require_in(owner, name, v, 0, hi));
+}
+
+/// Validates in_plane_kink_stress_Pa: 0 (none) or in (0, 1e10].
+inline real kink_of(std::string_view owner, const formulation& f) {
+  return require_in(owner, "in_plane_kink_stress_Pa", f.in_plane_kink_stress_Pa, 0.0, 1e10);
 }
 
 inline strength::chen_yield build_chen(std::string_view owner, const data::chen_yield_constants& k,
@@ -135,6 +143,7 @@ inline composite_shock_chen build(const composite_spec<data::shock_chen_softenin
   auto m = detail::build_common<composite_shock_chen>(c, [&] { return eos::mie_gruneisen::from(c.name, c.eos); });
   m.strength = detail::build_chen(c.name, c.strength, s.form);
   m.failure = detail::build_softening(c.name, c.failure);
+  m.kink_stress = detail::kink_of(c.name, s.form);
   return m;
 }
 
@@ -142,11 +151,12 @@ inline composite_shock_chen build(const composite_spec<data::shock_chen_softenin
 inline composite_shock_von_mises build(const composite_spec<data::shock_von_mises_material_stress>& s) {
   const auto& c = s.data;
   auto m = detail::build_common<composite_shock_von_mises>(c, [&] { return eos::mie_gruneisen::from(c.name, c.eos); });
-  const int vm = detail::mode_in(c.name, "von_mises_mode", s.form.von_mises_mode, 1);
+  const int vm = detail::mode_in(c.name, "von_mises_mode", s.form.von_mises_mode, 2);
   m.strength = strength::orthotropic_von_mises::from(c.name, units::si(c.strength.shear_modulus),
                                                      units::si(c.strength.yield_stress),
                                                      static_cast<strength::von_mises_mode>(vm));
   m.failure = detail::build_material_stress(c.name, c.failure);
+  m.kink_stress = detail::kink_of(c.name, s.form);
   return m;
 }
 
@@ -159,6 +169,7 @@ inline composite_polynomial_chen build(const composite_spec<data::polynomial_che
   });
   m.strength = detail::build_chen(c.name, c.strength, s.form);
   m.failure = detail::build_softening(c.name, c.failure);
+  m.kink_stress = detail::kink_of(c.name, s.form);
   return m;
 }
 
@@ -260,6 +271,12 @@ inline bool set_softening(data::orthotropic_softening_constants& k, std::string_
   return true;
 }
 
+inline bool set_formulation_common(formulation& f, std::string_view n, double v) {
+  if (n == "in_plane_kink_stress_Pa") f.in_plane_kink_stress_Pa = v;
+  else return false;
+  return true;
+}
+
 [[noreturn]] inline void unknown_setting(std::string_view card, std::string_view n, const char* valid) {
   const std::string q = hvi::detail::qualify(card, n);
   throw parameter_error(q, "parameter " + q + " is not a constant of card " + std::string(card) +
@@ -274,11 +291,11 @@ inline constexpr const char* common_keys =
 
 /// Overrides constant `name` (a describe() key) of a DM0/DM1 spec.
 inline void set(composite_spec<data::shock_chen_softening>& s, std::string_view name, double v) {
-  if (detail::set_common(s.data, name, v) || detail::set_shock(s.data.eos, name, v) ||
+  if (detail::set_common(s.data, name, v) || detail::set_formulation_common(s.form, name, v) || detail::set_shock(s.data.eos, name, v) ||
       detail::set_chen(s.data.strength, s.form, name, v) || detail::set_softening(s.data.failure, name, v))
     return;
   detail::unknown_setting(s.data.name, name,
-                          "the common keys (E11_Pa ...), c0_mps, s1, gruneisen, a11..a66, master_stress_Pa[i], "
+                          "the common keys (E11_Pa ...), in_plane_kink_stress_Pa, c0_mps, s1, gruneisen, a11..a66, master_stress_Pa[i], "
                           "master_plastic_strain[i], fracture_energy_*_Jm2, damage_coupling, chen_pressure_mode, "
                           "master_extension");
 }
@@ -286,23 +303,23 @@ inline void set(composite_spec<data::shock_chen_softening>& s, std::string_view 
 /// Overrides constant `name` of a DM2/IM spec.
 inline void set(composite_spec<data::shock_von_mises_material_stress>& s, std::string_view name, double v) {
   using namespace units;
-  if (detail::set_common(s.data, name, v) || detail::set_shock(s.data.eos, name, v)) return;
+  if (detail::set_common(s.data, name, v) || detail::set_formulation_common(s.form, name, v) || detail::set_shock(s.data.eos, name, v)) return;
   if (name == "yield_stress_Pa") s.data.strength.yield_stress = v * Pa;
   else if (name == "shear_modulus_Pa") s.data.strength.shear_modulus = v * Pa;
   else if (name == "von_mises_mode") s.form.von_mises_mode = static_cast<int>(v);
   else
     detail::unknown_setting(s.data.name, name,
-                            "the common keys (E11_Pa ...), c0_mps, s1, gruneisen, yield_stress_Pa, "
+                            "the common keys (E11_Pa ...), in_plane_kink_stress_Pa, c0_mps, s1, gruneisen, yield_stress_Pa, "
                             "shear_modulus_Pa, von_mises_mode");
 }
 
 /// Overrides constant `name` of a KFRP/HB26T spec.
 inline void set(composite_spec<data::polynomial_chen_softening>& s, std::string_view name, double v) {
-  if (detail::set_common(s.data, name, v) || detail::set_polynomial(s.data.eos, name, v) ||
+  if (detail::set_common(s.data, name, v) || detail::set_formulation_common(s.form, name, v) || detail::set_polynomial(s.data.eos, name, v) ||
       detail::set_chen(s.data.strength, s.form, name, v) || detail::set_softening(s.data.failure, name, v))
     return;
   detail::unknown_setting(s.data.name, name,
-                          "the common keys (E11_Pa ...), A1_Pa, A2_Pa, A3_Pa, B0, B1, T1_Pa, T2_Pa, a11..a66, "
+                          "the common keys (E11_Pa ...), in_plane_kink_stress_Pa, A1_Pa, A2_Pa, A3_Pa, B0, B1, T1_Pa, T2_Pa, a11..a66, "
                           "master_stress_Pa[i], master_plastic_strain[i], fracture_energy_*_Jm2, damage_coupling, "
                           "chen_pressure_mode, master_extension");
 }
@@ -311,8 +328,36 @@ inline void set(composite_spec<data::polynomial_chen_softening>& s, std::string_
 inline composite_spec<data::shock_chen_softening> dm0_spec() { return {data::dm0(), {}}; }
 /// The spec of DM1 (Table 7.1).
 inline composite_spec<data::shock_chen_softening> dm1_spec() { return {data::dm1(), {}}; }
-/// The spec of DM2 (Table 7.4).
-inline composite_spec<data::shock_von_mises_material_stress> dm2_spec() { return {data::dm2(), {}}; }
+/// The spec of DM2 (Table 7.4) with hvi's two DM2 formulation decisions
+/// (tests/data/composite_design.md, "DM2 after the Laessig runs"):
+///   - von_mises_mode = 2 (inactive): a perfectly plastic 10 MPa cap on the
+///     material shears makes the card's 120-156 MPa shear failure stresses
+///     unreachable, while the thesis' DM2 fails in through-thickness shear
+///     (§7.2.2: which directions that failure couples to changes v_res by
+///     2x, IM2 vs IM3/IM4) and does not change with Y = 10 -> 150 MPa
+///     (§11.2.1); hvi's material-shear cap rebounded the Laessig sphere at
+///     both Y;
+///   - in_plane_kink_stress_Pa = 12 MPa: in-plane compressive strength of a
+///     UHMWPE cross-ply laminate by ply micro-buckling, J.P. Attwood,
+///     N.A. Fleck, H.N.G. Wadley, V.S. Deshpande, "The compressive response
+///     of ultra-high molecular weight polyethylene fibres and composites"
+///     (Int. J. Solids Struct., 2015): about 12 MPa for the grade with
+///     ~1.5 MPa shear strength, 3 MPa for ~0.5 MPa; hvi takes the stiffer-
+///     matrix grade for HB26 (an assumption: the grade attribution is not
+///     in the abstract used). The card's elastic in-plane compression at
+///     E22 = 51 GPa stored -15 GPa in Laessig target particles.
+/// The thesis' literal card is `dm2_thesis_spec()`.
+inline composite_spec<data::shock_von_mises_material_stress> dm2_spec() {
+  composite_spec<data::shock_von_mises_material_stress> s{data::dm2(), {}};
+  s.form.von_mises_mode = 2;
+  s.form.in_plane_kink_stress_Pa = 12e6;
+  return s;
+}
+/// DM2 as hvi read the thesis before 2026-12-13: von Mises on the material
+/// shears, no in-plane kinking (Table 7.4 with composite_design.md's first
+/// reading); kept for comparison (`lassig --model DM2 --set
+/// von_mises_mode=0 --set in_plane_kink_stress_Pa=0` gives the same card).
+inline composite_spec<data::shock_von_mises_material_stress> dm2_thesis_spec() { return {data::dm2(), {}}; }
 /// The spec of IM1 (Table A.2).
 inline composite_spec<data::shock_von_mises_material_stress> im1_spec() { return {data::im1(), {}}; }
 /// The spec of IM2 (Table A.3 + Table 7.2).
@@ -330,8 +375,10 @@ inline composite_spec<data::polynomial_chen_softening> hb26t_spec() { return {da
 inline composite_shock_chen dm0() { return build(dm0_spec()); }
 /// DM1 material point (Table 7.1).
 inline composite_shock_chen dm1() { return build(dm1_spec()); }
-/// DM2 material point (Table 7.4).
+/// DM2 material point (Table 7.4 with hvi's DM2 decisions, see dm2_spec()).
 inline composite_shock_von_mises dm2() { return build(dm2_spec()); }
+/// DM2 as read before 2026-12-13 (dm2_thesis_spec()), for comparison.
+inline composite_shock_von_mises dm2_thesis() { return build(dm2_thesis_spec()); }
 /// IM1 material point (Table A.2; yield stress filled 2.0e4 kPa).
 inline composite_shock_von_mises im1() { return build(im1_spec()); }
 /// IM2 material point.
