@@ -8,7 +8,7 @@ against the experiment's debris-cloud velocity (the experiment could not
 tell impactor and target fragments apart there), both from
 ../shared/data/lassig2014_hb26_experiments.csv. Each run is
 
-    lassig --model DM2 --velocity V --h H --radius R --json --quiet
+    lassig --model DM2 --velocity V --h H --radius R --pair-loop P --json --quiet
 
 to its stopping criterion or --end-time (default 40 us here, to keep the
 sweep under half an hour; the CSV says which runs were stationary). Error = |hvi - experiment| /
@@ -51,6 +51,8 @@ def main():
     ap.add_argument("--radius", type=float, default=20.0)
     ap.add_argument("--end-time", type=float, default=40.0, help="latest end of a run [us] (lassig's default is 100)")
     ap.add_argument("--default-h", type=float, default=0.15)
+    ap.add_argument("--pair-loop", default="symmetric", choices=["gather", "symmetric"],
+                    help="lassig --pair-loop (default symmetric: 1.6x faster, the same results to 1e-10 on 2 threads)")
     ap.add_argument("--experiments", default=EXPERIMENTS)
     ap.add_argument("--out", default="bench/speed_accuracy_lassig")
     ap.add_argument("--from-csv", action="store_true", help="redraw OUT.png from OUT.csv without running")
@@ -65,14 +67,15 @@ def main():
     for v0, key in CASES:
         for h in sorted(a.h, reverse=True):
             cmd = [a.exe, "--model", "DM2", "--velocity", str(v0), "--h", str(h), "--radius", str(a.radius),
-                   "--end-time", str(a.end_time), "--json", "--quiet"]
+                   "--end-time", str(a.end_time), "--pair-loop", a.pair_loop, "--json", "--quiet"]
             print("running", " ".join(cmd), file=sys.stderr, flush=True)
             d = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
             ref = exp[v0]
             rows.append(dict(case=key, v0_mps=v0, h_mm=h, radius_mm=a.radius, end_time_us=a.end_time, time_us=d["time_us"],
                              stationary=str(d["stationary"]).lower(), particles=d["particles"], steps=d["steps"],
                              wall_s=d["wall_s"], measured_mps=d[key], experiment_mps=ref,
-                             error=abs(d[key] - ref) / ref, perforated=str(d["perforated"]).lower()))
+                             error=abs(d[key] - ref) / ref, perforated=str(d["perforated"]).lower(),
+                             capped_kinetic_energy_J=d["capped_kinetic_energy_J"]))
             print("  %s = %.0f m/s (experiment %.0f), %d particles, %d steps, %.1f s" %
                   (key, d[key], ref, d["particles"], d["steps"], d["wall_s"]), file=sys.stderr, flush=True)
             write(rows, a.out + ".csv")

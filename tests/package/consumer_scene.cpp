@@ -19,7 +19,8 @@
 //   both geometries: no velocity cap and no frozen particle acted; the
 //      projectile slowed down (kept < 90% of its axial momentum) and the
 //      target was pushed forward (> 10% of it); every density, pressure and
-//      velocity finite, densities within [0.5, 2] rho0 at every step; the
+//      velocity finite, densities within [0.5, 2] rho0 at every step (of a
+//      cracked target point: its solid's); the
 //      time step did not collapse (last > 0.2 x first);
 //   axisymmetric: total axial momentum conserved to 3% at every step (the
 //      ring-mass scheme conserves it to its truncation error only, see
@@ -164,7 +165,8 @@ struct scene_result {
   double worst_axial_drift = 0;         // largest |P_z(t) / P_z(0) - 1| over the run
   double P0_projectile = 0, P1_projectile = 0, P1_target = 0;  // axial momenta
   double E0 = 0, E1 = 0;                // total energy (kinetic + internal) [J]
-  double rho_ratio_min = 1, rho_ratio_max = 1;  // density / rho0 over the run
+  double rho_ratio_min = 1, rho_ratio_max = 1;  // density / rho0 over the run (a cracked point's solid)
+  double rho_sph_min = 1;                       // SPH density / rho0 over the run, cracks included
   double p_peak_target = 0;             // largest target pressure over the run [Pa]
   bool finite = true;                   // every density, pressure, velocity finite over the run
   long capped = 0, frozen = 0;          // velocity caps and frozen particles (must stay 0)
@@ -211,8 +213,18 @@ scene_result run_scene(const my_aluminium& al) {
     s.for_each_body([&](const auto& bd, std::size_t k) {
       for (std::size_t i = 0; i < bd.size(); ++i) {
         r.finite = r.finite && std::isfinite(bd.rho[i]) && std::isfinite(bd.p[i]) && bd.v[i].allFinite();
-        r.rho_ratio_min = std::min(r.rho_ratio_min, bd.rho[i] / rho0[k]);
-        r.rho_ratio_max = std::max(r.rho_ratio_max, bd.rho[i] / rho0[k]);
+        // A target point with open cracks (a failed normal direction pulled
+        // open) has an SPH density that counts the cracks' volume; the bound
+        // is on its solid, rho exp(open_11 + open_22 + open_33), the density
+        // its EOS sees (orthotropic_point.hpp, step 2a).
+        double ratio = bd.rho[i] / rho0[k];
+        if constexpr (requires { bd.pt[i].open; }) {
+          const auto& o = bd.pt[i].open;
+          ratio *= std::exp(o[0] + o[1] + o[2]);
+        }
+        r.rho_ratio_min = std::min(r.rho_ratio_min, ratio);
+        r.rho_ratio_max = std::max(r.rho_ratio_max, ratio);
+        r.rho_sph_min = std::min(r.rho_sph_min, bd.rho[i] / rho0[k]);
         if (k == 1) r.p_peak_target = std::max(r.p_peak_target, bd.p[i]);
       }
     });
@@ -253,7 +265,9 @@ void common_checks(const scene_result& r) {
             100.0 * r.P1_target / r.P0_projectile));
   check(r.finite, "every density, pressure and velocity finite at every step");
   check(r.rho_ratio_min > 0.5 && r.rho_ratio_max < 2.0,
-        fmt("densities within [0.5, 2] rho0 at every step: [%.3f, %.3f]", r.rho_ratio_min, r.rho_ratio_max));
+        fmt("densities (a cracked point's solid) within [0.5, 2] rho0 at every step: [%.3f, %.3f]; SPH density "
+            "with open cracks down to %.3f",
+            r.rho_ratio_min, r.rho_ratio_max, r.rho_sph_min));
   check(r.dt_last > 0.2 * r.dt_first,
         fmt("the time step did not collapse: last / first = %.3f (> 0.2)", r.dt_last / r.dt_first));
 }
