@@ -218,9 +218,10 @@ scene_result run_scene(const my_aluminium& al) {
         // is on its solid, rho exp(open_11 + open_22 + open_33), the density
         // its EOS sees (orthotropic_point.hpp, step 2a).
         double ratio = bd.rho[i] / rho0[k];
-        if constexpr (requires { bd.pt[i].open; }) {
-          const auto& o = bd.pt[i].open;
-          ratio *= std::exp(o[0] + o[1] + o[2]);
+        if constexpr (requires { bd.pt[i].solid_density(); }) {
+          auto pt = bd.pt[i];
+          pt.rho = bd.rho[i];  // the SPH density, with this point's cracks
+          ratio = pt.solid_density() / rho0[k];
         }
         r.rho_ratio_min = std::min(r.rho_ratio_min, ratio);
         r.rho_ratio_max = std::max(r.rho_ratio_max, ratio);

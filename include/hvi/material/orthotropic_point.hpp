@@ -92,6 +92,9 @@ struct orthotropic_state {
   mat3 stress_global() const { return voigt::congruence_t(R.transpose(), voigt::to_stress(stress)); }
   /// Pressure of the nominal stress, -tr/3 [Pa].
   real pressure() const noexcept { return eos::pressure_of(stress); }
+  /// Density of the solid between the open cracks, rho exp(open_11 +
+  /// open_22 + open_33) [kg/m^3]: what the EOS sees (step 2a).
+  real solid_density() const noexcept { return rho * std::exp(open[0] + open[1] + open[2]); }
   /// Applies `v` to every field, the failure state's included (checkpoints:
   /// solver::save/load; a field added here must be added there too).
   template <class V>
@@ -320,7 +323,7 @@ struct orthotropic_material {
   /// Uses the solid's density rho exp(open_11 + open_22 + open_33): an opened
   /// (failed, expanded) point is not a stiffer one.
   real wave_speed2(const state& s) const noexcept {
-    return coupling.wave_speed2(s.rho * std::exp(s.open[0] + s.open[1] + s.open[2]), s.e);
+    return coupling.wave_speed2(s.solid_density(), s.e);
   }
 
   /// Writes every constant, SI with unit-suffixed keys (issue 4 item 8).

@@ -291,8 +291,9 @@ inline constexpr const char* common_keys =
 
 /// Overrides constant `name` (a describe() key) of a DM0/DM1 spec.
 inline void set(composite_spec<data::shock_chen_softening>& s, std::string_view name, double v) {
-  if (detail::set_common(s.data, name, v) || detail::set_formulation_common(s.form, name, v) || detail::set_shock(s.data.eos, name, v) ||
-      detail::set_chen(s.data.strength, s.form, name, v) || detail::set_softening(s.data.failure, name, v))
+  if (detail::set_common(s.data, name, v) || detail::set_formulation_common(s.form, name, v) ||
+      detail::set_shock(s.data.eos, name, v) || detail::set_chen(s.data.strength, s.form, name, v) ||
+      detail::set_softening(s.data.failure, name, v))
     return;
   detail::unknown_setting(s.data.name, name,
                           "the common keys (E11_Pa ...), in_plane_kink_stress_Pa, c0_mps, s1, gruneisen, a11..a66, master_stress_Pa[i], "
@@ -303,7 +304,9 @@ inline void set(composite_spec<data::shock_chen_softening>& s, std::string_view 
 /// Overrides constant `name` of a DM2/IM spec.
 inline void set(composite_spec<data::shock_von_mises_material_stress>& s, std::string_view name, double v) {
   using namespace units;
-  if (detail::set_common(s.data, name, v) || detail::set_formulation_common(s.form, name, v) || detail::set_shock(s.data.eos, name, v)) return;
+  if (detail::set_common(s.data, name, v) || detail::set_formulation_common(s.form, name, v) ||
+      detail::set_shock(s.data.eos, name, v))
+    return;
   if (name == "yield_stress_Pa") s.data.strength.yield_stress = v * Pa;
   else if (name == "shear_modulus_Pa") s.data.strength.shear_modulus = v * Pa;
   else if (name == "von_mises_mode") s.form.von_mises_mode = static_cast<int>(v);
@@ -315,8 +318,9 @@ inline void set(composite_spec<data::shock_von_mises_material_stress>& s, std::s
 
 /// Overrides constant `name` of a KFRP/HB26T spec.
 inline void set(composite_spec<data::polynomial_chen_softening>& s, std::string_view name, double v) {
-  if (detail::set_common(s.data, name, v) || detail::set_formulation_common(s.form, name, v) || detail::set_polynomial(s.data.eos, name, v) ||
-      detail::set_chen(s.data.strength, s.form, name, v) || detail::set_softening(s.data.failure, name, v))
+  if (detail::set_common(s.data, name, v) || detail::set_formulation_common(s.form, name, v) ||
+      detail::set_polynomial(s.data.eos, name, v) || detail::set_chen(s.data.strength, s.form, name, v) ||
+      detail::set_softening(s.data.failure, name, v))
     return;
   detail::unknown_setting(s.data.name, name,
                           "the common keys (E11_Pa ...), in_plane_kink_stress_Pa, A1_Pa, A2_Pa, A3_Pa, B0, B1, T1_Pa, T2_Pa, a11..a66, "
