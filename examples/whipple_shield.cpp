@@ -164,8 +164,12 @@
 //   DM2 (2026-12-13: von Mises inactive, in-plane kinking at 12 MPa;
 //        tests/data/composite_design.md "DM2 after the Laessig runs")
 //              perf.   perf. (own fragments)  not perf.   +0.19%   0           71 (0.259 g)      513 s
+//   DM2 (2026-12-14: a cracked point carries the solid's stress on its
+//        share of the plane; composite_design.md, last section)
+//              perf.   perf. (own fragments)  not perf.   +1.16%   0           70 (0.258 g)      350 s
 // (wall: two runs side by side on the shared 2-core machine; the DM2 default alone on the idle machine: 8 min 22 s
-// before the 2026-12-13 DM2 change; after it 513 s, 67 012 steps, beside other jobs.) DM2 and KFRP
+// before the 2026-12-13 DM2 change; after it 513 s, 67 012 steps, beside other jobs; after the 2026-12-14
+// change 350 s, 67 655 steps, mostly alone.) DM2 and KFRP
 // agree with the thesis on every flag, with energy kept to about 1%. DM1's
 // Chen-yield stuffing oscillates without bound, as in the Lassig scene and
 // the material-point test (issue notes): its result is not physical.

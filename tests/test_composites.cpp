@@ -421,6 +421,48 @@ TEST_CASE("composites: a failed direction opens as a crack (no stress, no work) 
   CHECK(st.stress(0) < -1e6);
 }
 
+// Stretches a point through the thickness at rate L (1e-4 strain per step)
+// until its 11 direction fails (at most 400 steps); whether it failed.
+template <class M, class S>
+bool stretch_until_11_fails(const M& m, S& st, const mat3& L) {
+  for (int k = 0; k < 400 && !m.failure.normal_failed(st.failure, 0); ++k) m.update(st, L, 1e-7, 1e-3);
+  return m.failure.normal_failed(st.failure, 0);
+}
+
+TEST_CASE("composites: a cracked point carries the solid's stress on the solid's share of each plane",
+          "[composites][failure]") {
+  // Decision 2d (orthotropic_point.hpp): with cracks open by sum(open), the
+  // solid fills exp(-sum(open)) = rho / rho_solid of every plane normal to a
+  // closed direction, so the nominal stress there is that share of the
+  // solid's (effective) stress, and the work per unit mass of a strain
+  // increment along a closed direction is the solid's, sigma_eff : dE /
+  // rho_solid. DM2 opened through the thickness by 0.4 (share 0.67).
+  const auto dm2 = cards::dm2();
+  auto st = dm2.initial_state();
+  mat3 L = mat3::Zero();
+  L(0, 0) = 1e3;
+  REQUIRE(stretch_until_11_fails(dm2, st, L));
+  for (int k = 0; k < 4000; ++k) dm2.update(st, L, 1e-7, 1e-3);
+  const double share = std::exp(-(st.open[0] + st.open[1] + st.open[2]));
+  INFO("open " << st.open[0] << ", share " << share << ", nominal " << st.stress.transpose() << ", effective "
+               << st.stress_eff.transpose());
+  REQUIRE(st.open[0] == Approx(0.4).epsilon(0.01));
+  CHECK(share == Approx(st.rho / st.solid_density()).epsilon(1e-12));
+  CHECK(st.stress(0) == 0.0);
+  for (int j : {1, 2}) {
+    REQUIRE(std::abs(st.stress_eff(j)) > 1e6);  // the solid is loaded laterally (uniaxial strain)
+    CHECK(st.stress(j) == Approx(share * st.stress_eff(j)).epsilon(1e-12));
+  }
+  // One lateral strain step of 1e-5 along 22: the energy the point books is
+  // the solid's work on it.
+  mat3 L2 = mat3::Zero();
+  L2(1, 1) = 1e2;
+  const double eff_before = st.stress_eff(1), rho_s_before = st.solid_density();
+  const auto r = dm2.update(st, L2, 1e-7, 1e-3);
+  const double solid_work = 0.5 * (eff_before + st.stress_eff(1)) * 1e-5 / std::sqrt(rho_s_before * st.solid_density());
+  CHECK(r.de == Approx(solid_work).epsilon(2e-3));
+}
+
 TEST_CASE("composites: after failure the mean stress is the EOS pressure of the solid", "[composites][failure]") {
   // Decision 2b (orthotropic_point.hpp): the Anderson deviatoric-strain
   // coupling belongs to the intact laminate. A DM2 point failed in 11 by
@@ -433,8 +475,7 @@ TEST_CASE("composites: after failure the mean stress is the EOS pressure of the 
   auto st = dm2.initial_state();
   mat3 L = mat3::Zero();
   L(0, 0) = 1e3;
-  for (int k = 0; k < 400 && !dm2.failure.normal_failed(st.failure, 0); ++k) dm2.update(st, L, 1e-7, 1e-3);
-  REQUIRE(dm2.failure.normal_failed(st.failure, 0));
+  REQUIRE(stretch_until_11_fails(dm2, st, L));
   for (int k = 0; k < 100; ++k) dm2.update(st, L, 1e-7, 1e-3);  // open 1%
   L(0, 0) = -1e3;
   for (int k = 0; k < 600; ++k) dm2.update(st, L, 1e-7, 1e-3);  // close, then 5% compression

@@ -37,6 +37,12 @@
 ///      by plastic flow) gave +8 GPa of "pressure" at half the reference
 ///      density, so the point pulled itself together while expanding,
 ///      doing negative work (e down to -5e6 J/kg).
+///   2d. A point with open cracks carries, in the continuum, the solid's
+///      stress on the solid's share of each plane: the nominal stress is
+///      (rho / rho_solid) = exp(-sum open) times the solid's (open normal
+///      directions still carry nothing). Its work per unit mass is then the
+///      solid's, sigma_eff : dE / rho_solid. (2026-12-14; before, an expanded
+///      debris point at 0.02 rho0 pushed with its solid's 26 GPa.)
 ///   (Tried and dropped, 2026-12-13: moving a failed direction's stored
 ///   tensile elastic strain into its crack, by strain or by stress. It let
 ///   the unit cube relax after in-plane failure, but in a confined SPH
@@ -225,6 +231,19 @@ struct orthotropic_material {
     voigt::vector nominal = failure.apply(s.failure, ret.stress, de_el, coupling.stiffness(), L_char);
     for (int d = 0; d < 3; ++d)
       if (open[d] > 0.0) nominal(d) = 0.0;
+    // 2d: the stress the continuum sees is the solid's stress on the solid's
+    // share of each plane. Along a closed direction j the cracks across the
+    // other directions leave the solid a fraction exp(-sum_{d != j} open_d)
+    // = exp(-sum_d open_d) = rho / rho_solid of the plane normal to j (open_j
+    // = 0), so the nominal stress is (rho / rho_solid) x the solid's stress.
+    // Its work per unit mass, (rho/rho_solid) sigma : dE / rho = sigma : dE /
+    // rho_solid, is then the solid's own. Without this a point that had
+    // expanded to 0.02 rho0 by opening cracks (rho_solid 0.9 rho0, e = 6e7
+    // J/kg) pushed its neighbours with the solid's 26 GPa, and its p/rho^2
+    // accelerated it past the velocity cap in one step (Lassig DM2 3100 m/s,
+    // h = 0.5 mm, radius 40 mm: 4.7 kJ removed from that one particle).
+    const real solid_share = any_failed ? std::exp(-open_sum) : 1.0;
+    nominal *= solid_share;
     const real e_new = s.e + 0.5 * (s.stress + nominal).dot(de) / rho_mid;
     r.de = e_new - s.e;
     // Make the stored stress that of the stored energy: the energy correction
@@ -239,7 +258,7 @@ struct orthotropic_material {
     voigt::vector eff = ret.stress, nom = nominal;
     for (int i = 0; i < 3; ++i) {
       eff(i) -= dp;
-      if (nom(i) != 0.0) nom(i) -= dp;
+      if (nom(i) != 0.0) nom(i) -= solid_share * dp;
     }
     s.eps_d = eps_el;
     s.epsbar_p += ret.depsbar_p;
