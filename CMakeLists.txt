@@ -66,6 +66,18 @@ if(HVI_BUILD_TESTS)
 endif()
 if(HVI_BUILD_EXAMPLES)
   add_subdirectory(examples)
+  # Long validation runs, never part of the tests: `cmake --build build --target
+  # lassig_validation` runs tests/validation/lassig_report.py over the Laessig set at
+  # lassig's defaults (the thesis' resolution; hours on 2 cores; it resumes from its
+  # cache). Debian's /usr/bin/python3 has numpy and matplotlib.
+  set(HVI_VALIDATION_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with numpy and matplotlib for tests/validation")
+  add_custom_target(lassig_validation
+    COMMAND ${HVI_VALIDATION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/validation/lassig_report.py
+            --build-dir ${CMAKE_CURRENT_BINARY_DIR} --out ${CMAKE_CURRENT_SOURCE_DIR}/tests/validation/lassig
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+    USES_TERMINAL
+    COMMENT "Laessig HB26 validation report (tests/validation/README.md)")
+  add_dependencies(lassig_validation lassig)
 endif()
 if(HVI_BUILD_BENCHMARKS)
   add_subdirectory(bench)

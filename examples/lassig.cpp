@@ -9,10 +9,12 @@
 //
 // STATUS: not validated. The runs no longer collapse (the axisymmetric axial
 // hoop term, crack opening and the return-mapping fallback fixed that; see
-// tests/data/composite_design.md, "In the SPH solver"), but no card
-// reproduces the experiment yet: DM2 at 3100 m/s stops the 6 mm sphere
-// within 3 us (experiment: perforated, 679 m/s); DM1 gains energy without
-// bound. --set NAME=VALUE overrides target-card constants (the thesis'
+// tests/data/composite_design.md, "In the SPH solver"). Since the DM2
+// decisions of 2026-12-13 (composite_design.md, "DM2 after the Lassig runs")
+// DM2 perforates at 3100 m/s (coarse h = 0.5 mm: v_res 653 m/s, experiment
+// 679) where it used to stop the sphere; the report generator and the latest
+// report are in tests/validation/ (README.md there).
+// --set NAME=VALUE overrides target-card constants (the thesis'
 // sensitivity variants). --impactor-strength-scale K multiplies the
 // impactor's Steinberg-Guinan yield (Y0, Ymax, Y_p) by K: the Al 1100-O
 // hardening constants are unverified (hvi/material/cards/metals.hpp), and
@@ -36,11 +38,24 @@
 //    within 15 mm of the shot line; 0 when not perforated;
 //  - v_largest_fragment_mps: mass-weighted axial velocity of the largest
 //    impactor fragment;
+//  - debris: material behind the target's rear face moving forward that is
+//    impactor material or target material detached from the plate (not in
+//    the most massive friends-of-friends fragment of the target, which holds
+//    the clamped ring). Until 2026-12-14 the plate's own bulging rear face
+//    counted as debris; v_front then depended on the target radius (KFRP
+//    5370 m/s, h = 0.5 mm: 1298 / 1087 / 963 m/s at radius 10 / 20 / 40 mm,
+//    the radius study below) and rear_spall_mass_kg was 8x the impactor mass
+//    at 3100 m/s;
 //  - v_front_mps: the 95th mass percentile of the axial velocity of the
-//    debris behind the target's rear face (impactor and target together);
-//  - v_peak_mps: the largest axial particle velocity;
+//    debris (impactor and target together);
+//  - v_peak_mps: the largest axial particle velocity (raw: one particle),
+//    with v_peak_body and v_peak_r_mm (which particle: the overshoot
+//    analysis of issue 5) and v_peak_off_axis_mps, the same over the
+//    particles at least 2 h from the axis;
 //  - px_impactor_kgms: axial momentum of the impactor material;
-//  - rear_spall_mass_kg: target material behind the rear face moving forward.
+//  - rear_spall_mass_kg: the target part of the debris;
+//  - rear_bulge_mm: how far the plate's attached material reaches behind
+//    the rear face.
 // Numerics: 2D axisymmetric with --axisymmetric-form conservative and
 // --energy-form symmetric by default (as whipple_shield), since 2026-12-13.
 // --pair-loop symmetric (hvi::pair_loop; default gather, whose results do not
@@ -120,7 +135,7 @@ struct options {
   // Run control and output (from the command line, also on restart).
   std::string csv;
   hvi_examples::checkpoint_options ck;
-  bool json = false, quiet = false;
+  bool json = false, quiet = false, dt_report = false;
 
   /// The scene part as a restart file's first line (full precision).
   std::string scene_line() const {
@@ -163,6 +178,9 @@ struct options {
 
 struct measures {
   double v_res = 0, v_largest = NAN, v_front = NAN, v_peak = 0, px = 0, spall = 0;
+  double peak_r = 0, v_peak_off_axis = 0;  ///< radius of the fastest particle [m]; peak over r >= 2 h; not checkpointed
+  int peak_body = 0;                        ///< body of the fastest particle (0 impactor, 1 target); not checkpointed
+  double bulge = 0;  ///< how far the plate's own (attached) material reaches behind the rear face [m]; not checkpointed
   bool perforated = false;
   bool in_flight = false;  ///< a large impactor fragment inside the target moves forward (> 2% v0); not checkpointed
 };
@@ -193,22 +211,35 @@ measures measure(const S& s, double T, double h, double m_imp, double v0) {
     }
   }
   if (f.count() > 0) r.v_largest = fv[0];
-  // Debris behind the rear face, the band ahead of the front fragment, the peak.
+  // Target fragments: the most massive one is the plate (it holds the clamped
+  // ring); target material in any other fragment has broken away from it.
+  const auto ft = hvi::measure::find_fragments<2>(tgt.x, tgt.m, 1.5 * h);
+  // Debris behind the rear face (impactor material and detached target
+  // material), the band ahead of the front fragment, the peak.
   std::vector<double> vd, md;
   double mb = 0, sb = 0;
   s.for_each_body([&](const auto& b, std::size_t k) {
     for (std::size_t i = 0; i < b.size(); ++i) {
       const double x = b.x[i][0], r_ = b.x[i][1], vx = b.v[i][0];
-      r.v_peak = std::max(r.v_peak, vx);
+      if (vx > r.v_peak) {
+        r.v_peak = vx;
+        r.peak_r = r_;
+        r.peak_body = static_cast<int>(k);
+      }
+      if (r_ >= 2.0 * h) r.v_peak_off_axis = std::max(r.v_peak_off_axis, vx);
+      const bool detached = k == 0 || ft.label[i] != 0;
       if (x > T && vx > 0) {
-        vd.push_back(vx);
-        md.push_back(b.m[i]);
-        if (k == 1) r.spall += b.m[i];
+        if (detached) {
+          vd.push_back(vx);
+          md.push_back(b.m[i]);
+          if (k == 1) r.spall += b.m[i];
+        } else {
+          r.bulge = std::max(r.bulge, x - T);
+        }
       }
       if (vx > 0 && x >= x_front && x <= x_front + 15e-3 && r_ <= 15e-3) mb += b.m[i], sb += b.m[i] * vx;
     }
   });
-  (void)tgt;
   if (!vd.empty()) r.v_front = hvi::measure::weighted_percentile(vd, md, 0.95);
   if (r.perforated && mb > 0) r.v_res = sb / mb;
   return r;
@@ -273,7 +304,11 @@ int run(const Target& target_mat, const options& o, const hvi::io::json_object& 
   while (s.time() < t_end) {
     if (ck.should_stop(s.steps())) break;
     s.step();
-    prog.update(s.steps(), s.time(), s.last_dt());
+    if (prog.update(s.steps(), s.time(), s.last_dt()) && o.dt_report) {
+      const auto lim = s.limit();
+      std::fprintf(stderr, "  dt limit %.3g s: body %s particle %zu at (%.3g, %.3g) mm, c = %.4g m/s, mu_max = %.4g m/s, rho = %.4g kg/m^3\n",
+                   lim.dt, lim.body_name.c_str(), lim.particle, lim.x[0] * 1e3, lim.x[1] * 1e3, lim.c, lim.mu, lim.rho);
+    }
     ck.after_step(s.steps());
     if (s.time() >= next_check) {
       next_check += 1e-6;
@@ -303,8 +338,10 @@ int run(const Target& target_mat, const options& o, const hvi::io::json_object& 
   j.set("settings", settings).set("impactor_strength_scale", o.impactor_strength_scale);
   j.set("radius_mm", o.radius_mm).set("h_mm", o.h_mm).set("time_us", s.time() * 1e6).set("stationary", stationary);
   j.set("v_res_mps", m.v_res).set("v_largest_fragment_mps", m.v_largest).set("v_front_mps", m.v_front);
-  j.set("v_peak_mps", m.v_peak).set("px_impactor_kgms", m.px).set("perforated", m.perforated);
-  j.set("rear_spall_mass_kg", m.spall).set("impactor_mass_kg", m_imp).set("impactor_in_flight", m.in_flight);
+  j.set("v_peak_mps", m.v_peak).set("v_peak_body", m.peak_body == 0 ? "impactor" : "target");
+  j.set("v_peak_r_mm", m.peak_r * 1e3).set("v_peak_off_axis_mps", m.v_peak_off_axis);
+  j.set("px_impactor_kgms", m.px).set("perforated", m.perforated);
+  j.set("rear_spall_mass_kg", m.spall).set("rear_bulge_mm", m.bulge * 1e3).set("impactor_mass_kg", m_imp).set("impactor_in_flight", m.in_flight);
   j.set("capped_kinetic_energy_J", s.capped_kinetic_energy());
   j.set("frozen_particles", s.frozen_count()).set("frozen_mass_kg", s.frozen_mass());
   j.set("frozen_kinetic_energy_J", s.frozen_kinetic_energy()).set("frozen_internal_energy_J", s.frozen_internal_energy());
@@ -352,6 +389,7 @@ int main(int argc, char** argv) {
   o.ck.add_to(app);
   app.add_flag("--json", o.json, "print one JSON object on stdout");
   app.add_flag("--quiet", o.quiet, "no progress on stderr");
+  app.add_flag("--dt-report", o.dt_report, "with each progress line, the particle that sets the time step (sound speed, viscous term, density)");
   return hvi_examples::run_program(app, argc, argv, [&] {
     if (!o.ck.restart.empty()) o.read_scene();
     o.ck.validate();

@@ -62,6 +62,25 @@ for k in ("shocked_pressure_Pa", "particle_velocity_mps", "free_surface_velocity
     assert isinstance(o[k], float), k
 assert o["hydro"] is True'; then pass=$((pass + 1)); else echo "FAIL: flyer_plate --json output: $out"; fail=$((fail + 1)); fi
 
+# lassig --json: one line with the keys issue 5 checks, perforated a JSON boolean.
+out=$("$bin/lassig" --model DM2 --velocity 3100 --h 1 --radius 10 --end-time 5 --json --quiet 2>/dev/null)
+if [ "$(printf '%s\n' "$out" | wc -l)" -eq 1 ] && printf '%s' "$out" | /usr/bin/python3 -c '
+import json, sys
+o = json.load(sys.stdin)
+for k in ("v_res_mps", "v_peak_mps", "px_impactor_kgms", "rear_spall_mass_kg", "rear_bulge_mm", "wall_s"):
+    assert isinstance(o[k], (int, float)), k
+assert "v_front_mps" in o and isinstance(o["perforated"], bool), o'; then
+  pass=$((pass + 1)); else echo "FAIL: lassig --json output: $out"; fail=$((fail + 1)); fi
+
+# The validation report generator on a coarse, short set (seconds): it writes
+# the report with every case and the must-show checks.
+vtmp=$(mktemp -d)
+if /usr/bin/python3 tests/validation/lassig_report.py --build-dir "$bin/.." --models DM2 KFRP --velocities 2052 6591 \
+     --h 1.0 --radius 10 --end-time 3 --no-pictures --out "$vtmp" >/dev/null 2>"$vtmp/err" &&
+   grep -q "KFRP" "$vtmp/report.md" && grep -q "6591" "$vtmp/results.csv"; then
+  pass=$((pass + 1)); else echo "FAIL: lassig_report.py smoke run: $(tail -3 "$vtmp/err")"; fail=$((fail + 1)); fi
+rm -rf "$vtmp"
+
 # IFPI (composite material points inside the SPH solver): the first plateau of
 # the witness plate lies between the UHMWPE's elastic (C11) and bulk-EOS
 # impedance matches -- neither a pure fluid nor a pure elastic solid.
