@@ -64,7 +64,11 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
-DATA = os.path.join(os.path.dirname(REPO), "shared", "data")
+# The project's data directory (../shared/data beside the repository) when it
+# is there; otherwise the copies in tests/validation/data (the same files with
+# their source lines, so that a fresh clone -- CI -- runs the report too).
+_SHARED = os.path.join(os.path.dirname(REPO), "shared", "data")
+DATA = _SHARED if os.path.isdir(_SHARED) else os.path.join(REPO, "tests", "validation", "data")
 EXPERIMENTS = os.path.join(DATA, "lassig2014_hb26_experiments.csv")
 THESIS = os.path.join(DATA, "thesis_autodyn_residual_velocity.csv")
 
