@@ -533,6 +533,15 @@ def inconclusive(r):
     return r is not None and not r.get("perforated") and bool(r.get("impactor_in_flight"))
 
 
+def missing_row(what, c):
+    """The check row of a case that was not run or whose run failed; None if it has a result."""
+    if c is None or c.record is None:
+        return (what, "—", "not run")
+    if c.failed:
+        return (what, "run failed: " + shorten(c.record.get('error')), "FAIL")
+    return None
+
+
 def checks(cases, exp):
     """The must-show checks: list of (check, measured, result)."""
     rows = []
@@ -542,10 +551,9 @@ def checks(cases, exp):
         ref = e[0] if e else None
         what = f"{model} {num(v0)} m/s: {key[:-4]} within {tol * 100:.0f}% of the experiment ({fmt(ref)} m/s)"
         c = find_case(cases, model, v0)
-        if c is None or c.record is None:
-            rows.append((what, "—", "not run"))
-        elif c.failed:
-            rows.append((what, "run failed: " + shorten(c.record.get('error')), "FAIL"))
+        missing = missing_row(what, c)
+        if missing:
+            rows.append(missing)
         else:
             v, err = case_error(c, exp)
             if err is None:
@@ -556,10 +564,9 @@ def checks(cases, exp):
     for model, v0 in NOT_PERFORATED_CHECKS:
         what = f"{model} {num(v0)} m/s: not perforated (experiment: not perforated)"
         c = find_case(cases, model, v0)
-        if c is None or c.record is None:
-            rows.append((what, "—", "not run"))
-        elif c.failed:
-            rows.append((what, "run failed: " + shorten(c.record.get('error')), "FAIL"))
+        missing = missing_row(what, c)
+        if missing:
+            rows.append(missing)
         else:
             r = c.result
             note = " (impactor still moving inside the target at the end: not conclusive)" if inconclusive(r) else ""

@@ -242,7 +242,7 @@ struct orthotropic_material {
     // J/kg) pushed its neighbours with the solid's 26 GPa, and its p/rho^2
     // accelerated it past the velocity cap in one step (Lassig DM2 3100 m/s,
     // h = 0.5 mm, radius 40 mm: 4.7 kJ removed from that one particle).
-    const real solid_share = open_sum > 0.0 ? std::exp(-open_sum) : 1.0;
+    const real solid_share = rho_new / rho_solid;  // 1 without open cracks
     if (open_sum > 0.0) nominal *= solid_share;
     const real e_new = s.e + 0.5 * (s.stress + nominal).dot(de) / rho_mid;
     r.de = e_new - s.e;
