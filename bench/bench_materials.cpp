@@ -272,17 +272,19 @@ void BM_composite(benchmark::State& bs) {
   std::vector<mat3> L;
   const auto saved = composite_states(m, L);
   std::vector<mat3> out(n_states);
-  std::size_t yielded = 0, failed = 0, iterations = 0;
+  std::size_t yielded = 0, failed = 0, iterations = 0, unconverged = 0;
   for (const auto& s : saved) failed += s.failure.max_damage() > 0.0;
   for (auto _ : bs) {
     yielded = 0;
     iterations = 0;
+    unconverged = 0;
     for (std::size_t i = 0; i < n_states; ++i) {
       auto s = saved[i];
       const auto r = m.update(s, L[i], dt, 1e-4);
       out[i] = r.stress;
       yielded += r.yielded;
       iterations += static_cast<std::size_t>(r.iterations);
+      unconverged += !r.converged;
     }
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
@@ -292,6 +294,8 @@ void BM_composite(benchmark::State& bs) {
   bs.counters["damaged_fraction"] = static_cast<double>(failed) / n_states;
   // Cutting-plane iterations per yielding state (the return mapping's cost).
   bs.counters["iterations_per_yield"] = yielded ? static_cast<double>(iterations) / static_cast<double>(yielded) : 0.0;
+  // States whose cutting plane did not converge and took the bisection fallback.
+  bs.counters["fallback_fraction"] = static_cast<double>(unconverged) / n_states;
 }
 BENCHMARK(BM_composite<cards::dm0>)->Name("BM_composite/DM0");
 BENCHMARK(BM_composite<cards::dm1>)->Name("BM_composite/DM1");

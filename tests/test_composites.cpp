@@ -208,6 +208,15 @@ TEST_CASE("composites: rigid rotation leaves the material-frame stress unchanged
   const mat3 Rb = Eigen::AngleAxisd(std::numbers::pi / 2, ax).toRotationMatrix();
   CHECK((st.R - Rb).norm() < 1e-6);  // Hughes-Winget: second-order in the step
   CHECK((st.stress_global() - Rb * g0 * Rb.transpose()).norm() < 1e-5 * g0.norm());
+  // The frame turns by the half-step rotation twice (orthotropic_point.hpp,
+  // step 1): exactly orthogonal, and its angle error per step is |w|^3/48, a
+  // quarter of the one-step Cayley form's |w|^3/12.
+  CHECK((st.R * st.R.transpose() - mat3::Identity()).norm() < 1e-12);
+  mat3 Rc = mat3::Identity();
+  for (int i = 0; i < 1000; ++i) Rc = strength::incremental_rotation(w * W, 1.0) * Rc;
+  const double err = (st.R - Rb).norm(), err_cayley = (Rc - Rb).norm();
+  CHECK(err_cayley > 1e-9);  // the comparison is measurable
+  CHECK(err == Approx(0.25 * err_cayley).epsilon(0.02));
 }
 
 TEST_CASE("composites: card validation names the parameter", "[composites][cards]") {

@@ -9,8 +9,9 @@
 ///
 /// One step (`update_increment`, or `update` with L dt):
 ///   1. Material axes rotate with the material: with the spin increment
-///      Omega = W dt, R_{n+1} = Q R_n, Q = (I - Omega/2)^-1 (I + Omega/2)
-///      (Hughes–Winget, exactly orthogonal). The strain increment is taken
+///      Omega = W dt, R_{n+1} = Qh Qh R_n, Qh = (I - Omega/4)^-1 (I + Omega/4)
+///      (the Hughes–Winget rotation of half the step, twice: exactly
+///      orthogonal). The strain increment is taken
 ///      to the material frame with the mid-step rotation. A rigid rotation
 ///      therefore leaves the material-frame state (and stress) unchanged and
 ///      rotates the global stress with the body, R sigma_m R^T.
@@ -192,7 +193,12 @@ struct orthotropic_material {
   /// spin increment dOmega, both global (L dt = dE + dOmega).
   orthotropic_result update_increment(state& s, const mat3& dE, const mat3& dOmega, real L_char) const {
     orthotropic_result r;
-    const mat3 Q = strength::incremental_rotation(dOmega, 1.0);
+    // Step 1: the half-step Hughes-Winget rotation Qh, and the full step as
+    // Qh twice (Q = Qh Qh, so R_{n+1} = Qh R_mid). Exactly orthogonal, and
+    // the mid-step frame is exactly half-way; against exp(dOmega) its error is
+    // |dOmega|^3/48, a quarter of that of the one-step Cayley form
+    // (I - dOmega/2)^-1 (I + dOmega/2) used before 2026-12-14, and it costs one
+    // 3x3 inversion instead of two (a tenth of a DM2 update, bench/README.md).
     const mat3 Qh = strength::incremental_rotation(dOmega, 0.5);
     const mat3 Rmid = Qh * s.R;
     const voigt::vector de = voigt::from_strain(voigt::congruence_t(Rmid, dE));  // Rmid^T dE Rmid
@@ -267,7 +273,7 @@ struct orthotropic_material {
     s.rho = rho_new;
     s.open = open;
     s.e = e_new;
-    s.R = Q * s.R;
+    s.R = Qh * Rmid;
     r.stress = s.stress_global();
     r.depsbar_p = ret.depsbar_p;
     r.plastic_work = ret.plastic_work;

@@ -167,15 +167,19 @@ class quadratic_yield {
     assert(voigt::is_orthotropic_pattern(C));
     return_result r;
     r.stress = trial;
-    r.sigma_bar_trial = curve.effective_stress(trial);
+    // The trial state's effective stress and gradient in one evaluation: the
+    // first iterate reuses them (computing the effective stress alone first
+    // repeated the quadratic form for every yielding state).
+    voigt::vector g;
+    real sb = curve.effective_and_gradient(trial, g);
+    r.sigma_bar_trial = sb;
     real eb = epsbar;
     real k = curve.flow_stress(eb);
-    if (!(r.sigma_bar_trial > k)) return r;
+    if (!(sb > k)) return r;
     r.yielded = true;
     r.converged = false;
-    voigt::vector g;
     for (int it = 0; it < 100; ++it) {
-      const real sb = curve.effective_and_gradient(r.stress, g);
+      if (it > 0) sb = curve.effective_and_gradient(r.stress, g);
       k = curve.flow_stress(eb);
       const real F = sb - k;
       if (F <= 1e-10 * std::max(k, 1.0)) {
