@@ -343,6 +343,13 @@ int run(const Target& target_mat, const options& o, const hvi::io::json_object& 
   j.set("px_impactor_kgms", m.px).set("perforated", m.perforated);
   j.set("rear_spall_mass_kg", m.spall).set("rear_bulge_mm", m.bulge * 1e3).set("impactor_mass_kg", m_imp).set("impactor_in_flight", m.in_flight);
   j.set("capped_kinetic_energy_J", s.capped_kinetic_energy());
+  // Energy balance as whipple_shield reports it; the initial energy is the
+  // impactor's kinetic energy (everything else starts at rest with e = 0), so
+  // a restarted run needs nothing from the checkpoint for it.
+  const double energy0 = 0.5 * m_imp * o.velocity * o.velocity;
+  const double energy_end = s.sum().energy() + s.frozen_kinetic_energy() + s.frozen_internal_energy();
+  j.set("energy_change_rel", (energy_end - energy0) / energy0);
+  j.set("energy_change_with_capped_rel", (energy_end + s.capped_kinetic_energy() - energy0) / energy0);
   j.set("frozen_particles", s.frozen_count()).set("frozen_mass_kg", s.frozen_mass());
   j.set("frozen_kinetic_energy_J", s.frozen_kinetic_energy()).set("frozen_internal_energy_J", s.frozen_internal_energy());
   long n = 0;
