@@ -329,3 +329,40 @@ TEST_CASE("axisymmetric: axial momentum is kept when the stress has shear (the a
   CHECK(d2 < 0.25);
   CHECK(d2 < d1);
 }
+
+TEST_CASE("axisymmetric: a composite ring on the axis ahead of a sphere is compressed no more than the shock off the axis",
+          "[axisymmetric][composites]") {
+  // A 1 mm Al 1100-O sphere at 3100 m/s onto 2 mm of DM2 (h = 0.1 mm, conservative form, symmetric energy, as the
+  // Lassig scene). On the axis the radial and hoop directions are one (sigma_rr = sigma_tt for a regular field), but a
+  // failed DM2 point there took the hoop strain rate v_r/r of its rattling ring (4-10x its SPH dv_r/dr), opened and
+  // closed a hoop crack every few steps and so carried sigma_tt = 0 against a radial -1e11 Pa: the cylindrical term
+  // (sigma_rr - sigma_tt)/(rho r) then pulled the ring into the axis and continuity's -rho v_r/r compressed it
+  // (Lassig, h = 0.15 mm: 2.8 rho0 and dt 4e-11 s by 4 us). With the near-axis hoop deviator drawn towards the radial
+  // one (solver::axis_hoop_deviator), the target's densest particle within one spacing of the axis stays within 10% of
+  // the densest one off the axis (r > 2 spacings, the ordinary shock); before, 20% over it (1.70 against 1.42 rho0).
+  using M = cards::metal_sg;
+  using T = std::remove_cvref_t<decltype(cards::dm2())>;
+  const double dx = 0.1e-3, R = 1e-3, v0 = 3100.0;
+  body<2, M> p("sphere", cards::al1100_o());
+  body<2, T> t("target", cards::dm2());
+  scene::fill_sphere<geometry::axisymmetric>(p, vec<2>(-R - 0.5 * dx, 0), R, dx, vec<2>(v0, 0), dx);
+  scene::fill_plate<geometry::axisymmetric>(t, 0.0, 2e-3, 2e-3, dx, dx);
+  sph_options o;
+  o.axisymmetric = axisymmetric_form::conservative;
+  o.v_max = 1.5 * v0;
+  solver<policies<geometry::axisymmetric>, M, T> s(o, std::move(p), std::move(t));
+  const double rho0 = s.get<1>().mat.rho0();
+  double on_axis = 0, off_axis = 0;
+  while (s.time() < 1.2e-6) {
+    s.step();
+    const auto& b = s.get<1>();
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      if (b.x[i][1] < dx) on_axis = std::max(on_axis, b.rho[i] / rho0);
+      else if (b.x[i][1] > 2 * dx) off_axis = std::max(off_axis, b.rho[i] / rho0);
+    }
+  }
+  INFO("densest target particle over 1.2 us: within one spacing of the axis " << on_axis << " rho0, beyond two "
+                                                                              << off_axis << " rho0");
+  CHECK(off_axis > 1.3);  // a real shock
+  CHECK(on_axis < 1.1 * off_axis);
+}

@@ -24,6 +24,13 @@
 /// r >= r_min = h/4 (a particle can approach the axis only to a fraction of
 /// its smoothing length before the guard acts). The smoothing length evolves
 /// with the area of the particle, h = h0 sqrt(r0 rho0 / (r rho)).
+/// The cylindrical terms take, in place of the hoop deviator S_tt, S_tt + w (S_rr
+/// - S_tt) with w = W(2r, h)/W(0, h), the kernel weight between a particle and its
+/// own mirror image: on the axis the radial and hoop directions are one (a
+/// regular field has sigma_rr = sigma_tt there), and a particle within h of it
+/// would otherwise carry the hoop stress of its own noisy v_r/r (a DM2 point on
+/// the axis with an open hoop crack, sigma_tt = 0 against sigma_rr = -1e11 Pa,
+/// was pulled into the axis and over-compressed; solver::axis_hoop_deviator).
 /// An isolated particle (no real neighbour within its support) gets none of
 /// the cylindrical terms: no hoop strain rate, hoop force or hoop work. A lone
 /// SPH ring stands for a fragment of debris, not for a hoop that can be

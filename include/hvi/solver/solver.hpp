@@ -1268,13 +1268,17 @@ class solver {
       const real r = radius(ba, i), vr = ba.v[i][1];
       ba.drho[i] -= ba.rho[i] * vr / r;
       real sigma_tt = -ba.p[i];
-      if constexpr (BodyA::has_deviatoric) sigma_tt += ba.S[i](2, 2);
+      [[maybe_unused]] real S_tt = 0;
+      if constexpr (BodyA::has_deviatoric) {
+        S_tt = axis_hoop_deviator(ba, i);
+        sigma_tt += S_tt;
+      }
       if (opt_.axisymmetric == axisymmetric_form::conservative) {
         // The r_j/r_i weighting supplies sigma_rr/(rho r) and sigma_zr/(rho r); what remains of
         // the cylindrical terms is the hoop force -sigma_tt/(rho r) (radial).
         ba.a[i][1] -= sigma_tt / (ba.rho[i] * r);
       } else if constexpr (BodyA::has_deviatoric) {
-        ba.a[i][1] += (ba.S[i](1, 1) - ba.S[i](2, 2)) / (ba.rho[i] * r);
+        ba.a[i][1] += (ba.S[i](1, 1) - S_tt) / (ba.rho[i] * r);
         // Axial hoop term sigma_zr/(rho r) of (div sigma)_z = d_z s_zz + d_r s_rz + s_rz/r.
         ba.a[i][0] += ba.S[i](0, 1) / (ba.rho[i] * r);
       }
@@ -1290,12 +1294,53 @@ class solver {
     if (opt_.energy == energy_form::per_particle) {
       // Own stress power + viscous heating (energy_form::per_particle).
       real de = 0.5 * acc.de_visc;
+      if constexpr (hoop && BodyA::has_deviatoric) {
+        // The work of the near-axis hoop deviator's change (axis_hoop_deviator), which the
+        // particle's own stress power S:L does not contain.
+        if (!isolated) de += (axis_hoop_deviator(ba, i) - ba.S[i](2, 2)) * ba.v[i][1] / (ba.rho[i] * radius(ba, i));
+      }
       if constexpr (!BodyA::is_point) {
         de += ba.pr2[i] * ba.drho[i];  // -(p/rho) div v = (p/rho^2) drho/dt
         if constexpr (BodyA::has_deviatoric) de += (ba.S[i].cwiseProduct(ba.L[i])).sum() / ba.rho[i];
       }
       ba.de[i] = de;
     }
+  }
+
+  // The hoop deviator that the cylindrical terms of particle i (hoop force, hoop work, and the
+  // area-mass form's (S_rr - S_tt)/(rho r)) use: the particle's own S_tt, drawn towards its
+  // radial S_rr as the particle nears its own mirror image across the axis,
+  //   S_tt* = S_tt + w (S_rr - S_tt),   w = W(2 r_i, h_i) / W(0, h_i),
+  // the kernel weight between the particle and its image (1 on the axis, 0 once the image
+  // leaves the support: r_i >= h_i for the cubic B-spline; the first lattice row, r = h/2,
+  // gets w = 1/4, every other row 0).
+  // Why: a regular axisymmetric field has sigma_rr = sigma_tt on the axis (the radial and hoop
+  // directions are one there), so (sigma_rr - sigma_tt)/r stays finite; the axis singularity
+  // is what the near-axis treatments of Garcia-Senz, Relano, Cabezon & Bravo 2009 (MNRAS
+  // 392:346, mass points close to the axis) and Omang, Borve & Trulsen 2006 (J. Comput. Phys.
+  // 213:391) address in their own ways; this weighting is hvi's, with no parameter beyond the
+  // kernel. A particle on the axis does not see that regularity by itself: it takes the hoop
+  // strain rate v_r/r of its own (noisy) radial velocity, not its neighbours' dv_r/dr.
+  // Measured (Lassig DM2 3100 m/s, h = 0.15 mm, conservative form, 2026-12-14): the target's
+  // first particle on the axis rattled at |v_r| up to 1.7 km/s with v_r/r 4-10x its SPH
+  // dv_r/dr and of alternating sign; each tensile half-cycle opened a hoop crack in the failed
+  // DM2 point (open_33 0.01-0.03), so sigma_tt was 0 most of the time against sigma_rr = -1e11
+  // to -2e11 Pa, and the cylindrical term pulled the ring into the axis at 1-2e11 m/s^2 (the
+  // viscous radial force added up to -7e10 m/s^2 in the outward half-cycles; no reflection in
+  // advance(), the r >= h0/4 guard touched only at the end). The ring went from r = 0.08 to
+  // 0.035 mm in 1.5 us, and continuity's -rho v_r/r took it to 2.3-2.8 rho0 (Hugoniot about
+  // 1.5 rho0) and its solid to the EOS limit 3 rho0: dt 4e-11 s by 4 us. With S_tt* the ring
+  // stays at r = 0.07-0.085 mm and 1.3-1.7 rho0, dt 0.9-2e-9 s (tests/data/composite_design.md).
+  // Energy stays balanced: the hoop force and the hoop work take the same S_tt* (symmetric
+  // energy form; per_particle adds the work of S_tt* - S_tt), and continuity and the material's
+  // hoop strain rate L_tt = v_r/r are unchanged (blending v_r/r into dv_r/dr there was tried and
+  // dropped: the hoop work no longer matched the density change). For an intact point near the
+  // axis S_rr = S_tt to a few MPa anyway, and hydrodynamic bodies have no deviator.
+  template <class BodyA>
+  real axis_hoop_deviator(const BodyA& ba, std::size_t i) const noexcept {
+    const real h = ba.h[i];
+    const real w = kernel_type::template W<D>(2.0 * ba.x[i][1], h) / kernel_type::template W<D>(0.0, h);
+    return ba.S[i](2, 2) + w * (ba.S[i](1, 1) - ba.S[i](2, 2));
   }
 
   // Pointer to entry i of body I's artificial-stress array, or null when the
