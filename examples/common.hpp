@@ -56,10 +56,11 @@ inline hvi::axisymmetric_form axisymmetric_form_of(const std::string& name) {
 }
 
 /// The solver's energy form named by the --energy-form option
-/// (symmetric | per-particle).
+/// (symmetric | own-stress | per-particle).
 inline hvi::energy_form energy_form_of(const std::string& name) {
-  require_one_of("energy-form", name, {"per-particle", "symmetric"});
-  return name == "per-particle" ? hvi::energy_form::per_particle : hvi::energy_form::symmetric;
+  require_one_of("energy-form", name, {"per-particle", "symmetric", "own-stress"});
+  if (name == "per-particle") return hvi::energy_form::per_particle;
+  return name == "own-stress" ? hvi::energy_form::own_stress : hvi::energy_form::symmetric;
 }
 
 /// The solver's pair loop named by the --pair-loop option (gather | symmetric).

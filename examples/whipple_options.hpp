@@ -77,7 +77,8 @@ inline void add_options(CLI::App& app, options& o) {
       ->capture_default_str();
   app.add_option("--energy-form", o.energy_form,
                  "energy equation: symmetric (default: the pair work split between the pair; with the conservative "
-                 "axisymmetric form total energy is exact) or per-particle (each particle's own stress power, as Autodyn)")
+                 "axisymmetric form total energy is exact), own-stress (each side of a pair the work of its own stress; exact "
+                 "too) or per-particle (each particle's own stress power, as Autodyn)")
       ->capture_default_str();
   app.add_option("--axisymmetric-form", o.axisymmetric_form,
                  "axisymmetric discretisation: conservative (default: momentum and energy exact) or area-mass "
@@ -104,7 +105,7 @@ inline void validate(options& o) {
     require_in("", "diameter", o.diameter_mm, 0.5, 50.0);
     require_in("", "velocity", o.velocity, 100.0, 15000.0);
     hvi_examples::require_one_of("stuffing", o.stuffing, {"DM1", "DM2", "KFRP"});
-    hvi_examples::require_one_of("energy-form", o.energy_form, {"per-particle", "symmetric"});
+    hvi_examples::require_one_of("energy-form", o.energy_form, {"per-particle", "symmetric", "own-stress"});
     hvi_examples::require_one_of("axisymmetric-form", o.axisymmetric_form, {"area-mass", "conservative"});
     hvi_examples::require_one_of("expansion-gamma", o.expansion_gamma, {"constant", "autodyn"});
     if (o.stuffing_thickness_option == nullptr || o.stuffing_thickness_option->count() == 0) o.stuffing_mm = o.stuffing == "KFRP" ? 5.7 : 9.6;

@@ -179,7 +179,7 @@ TEST_CASE("axisymmetric: two rings moving to the axis -- energy created by area_
     const auto& bb = s.get<0>();
     return std::array<double, 3>{(s.sum().energy() - e0) / e0, bb.rho[0] / rho0, bb.x[0][1]};
   };
-  for (auto ef : {energy_form::symmetric, energy_form::per_particle}) {
+  for (auto ef : {energy_form::symmetric, energy_form::per_particle, energy_form::own_stress}) {
     const auto old = run(axisymmetric_form::area_mass, ef, 2);
     const auto fix = run(axisymmetric_form::conservative, ef, 2);
     INFO("energy change: area_mass " << old[0] << ", conservative " << fix[0] << "; density ratio " << old[1] << " / "

@@ -17,6 +17,7 @@
 #include "hvi/material/cards/cards.hpp"
 #include "hvi/measure/fragments.hpp"
 #include "hvi/scene/lattice.hpp"
+#include "hvi/scene/shapes.hpp"
 #include "hvi/solver/solver.hpp"
 
 using namespace hvi;
@@ -622,4 +623,87 @@ TEST_CASE("the symmetric pair loop works inside an outer parallel region (one th
   INFO("largest acceleration difference, relative: " << worst);
   CHECK(scale > 0.0);
   CHECK(worst < 1e-12);  // measured 1.1e-16 (one thread inside against two outside: rounding)
+}
+
+namespace {
+// Total power sum_i M_i (v_i . a_i + de_i/dt) of the right-hand side over
+// every body, relative to sum_i M_i |v_i . a_i| (M the particle mass: ring
+// mass in the axisymmetric geometry).
+template <class S>
+double power_imbalance(S& s) {
+  s.rates();
+  double power = 0, scale = 0;
+  s.for_each_body([&](const auto& bd, std::size_t) {
+    for (std::size_t i = 0; i < bd.size(); ++i) {
+      power += bd.m[i] * (bd.v[i].dot(bd.a[i]) + bd.de[i]);
+      scale += bd.m[i] * std::abs(bd.v[i].dot(bd.a[i]));
+    }
+  });
+  return std::abs(power) / scale;
+}
+}  // namespace
+
+TEST_CASE("energy: the own-stress form conserves total energy exactly and gives a stress-free particle no stress work",
+          "[stability][conservation]") {
+  // Planar: the vibrating C45 block, with and without artificial stress.
+  const auto own = vibrating_block(energy_form::own_stress, 0.0, 300);
+  const auto own_as = vibrating_block(energy_form::own_stress, 0.3, 300);
+  INFO("planar power imbalance: own_stress " << own[1] << ", with artificial stress " << own_as[1]);
+  CHECK(own[1] < 1e-12);
+  CHECK(own_as[1] < 1e-12);
+  CHECK(own[0] < 1e-4);  // and the 300-step drift is the integrator's, as for the symmetric form
+
+  // Axisymmetric, conservative form, stress with shear and hoop parts: a C45
+  // ring block with a shearing, radially moving velocity field; both
+  // exact forms balance to round-off (the hoop force and hoop work included).
+  auto axi = [](energy_form ef) {
+    body<2, elastic> b("ring block", cards::c45());
+    // Off the axis (r = 3-6 mm), beyond the reach of the mirror ghosts, whose
+    // pairs are one-sided; ring masses M = 2 pi r rho dx^2.
+    scene::fill_box(b, vec<2>(0, 3e-3), vec<2>(3e-3, 6e-3), 0.5e-3, vec<2>(0, 0), 0.5e-3);
+    for (std::size_t i = 0; i < b.size(); ++i) b.m[i] *= 2.0 * std::numbers::pi * b.x[i][1];
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      b.v[i] = vec<2>(30.0 * std::sin(900.0 * b.x[i][1]), -20.0 * std::cos(700.0 * b.x[i][0]));
+      b.rho[i] *= 1.0 + 0.01 * std::sin(1300.0 * b.x[i][0]);
+    }
+    sph_options o;
+    o.axisymmetric = axisymmetric_form::conservative;
+    o.energy = ef;
+    solver<policies<geometry::axisymmetric>, elastic> s(o, std::move(b));
+    for (int k = 0; k < 20; ++k) s.step();  // let a deviatoric stress build up
+    return power_imbalance(s);
+  };
+  const double axi_sym = axi(energy_form::symmetric), axi_own = axi(energy_form::own_stress),
+               axi_pp = axi(energy_form::per_particle);
+  INFO("axisymmetric power imbalance: symmetric " << axi_sym << ", own_stress " << axi_own << ", per_particle " << axi_pp);
+  CHECK(axi_sym < 1e-12);
+  CHECK(axi_own < 1e-12);
+  CHECK(axi_pp > 1e-10);  // the comparison can fail: per_particle is not exact
+
+  // A stress-free particle (hydro aluminium at its reference density, e = 0:
+  // p = 0) beside a compressed C45 block that moves away from it. Without
+  // viscosity its energy rate is the pair work of stresses only: none of its
+  // own in the own-stress form, half its neighbours' in the symmetric form.
+  using H = cards::metal_hydro;
+  auto lone = [](energy_form ef) {
+    body<2, elastic> blk("block", cards::c45());
+    scene::fill_box(blk, vec<2>(0, 0), vec<2>(3e-3, 3e-3), 0.5e-3, vec<2>(-50.0, 0), 0.5e-3);
+    for (std::size_t i = 0; i < blk.size(); ++i) blk.rho[i] *= 1.02;
+    body<2, H> free("free", cards::as_hydro(cards::al6061_t6()));
+    free.add(vec<2>(3.25e-3, 1.25e-3), vec<2>(0, 0), free.mat.rho0() * 0.25e-6, free.mat.rho0(), 0.0, 0.5e-3);
+    sph_options o;
+    o.energy = ef;
+    o.alpha = o.beta = 0.0;
+    solver<policies<geometry::planar_2d>, elastic, H> s(o, std::move(blk), std::move(free));
+    const double imbalance = power_imbalance(s);
+    return std::array<double, 3>{s.template get<1>().de[0], s.template get<1>().p[0], imbalance};
+  };
+  const auto l_own = lone(energy_form::own_stress), l_sym = lone(energy_form::symmetric);
+  INFO("free particle: p " << l_own[1] << " Pa; de/dt own_stress " << l_own[0] << ", symmetric " << l_sym[0]
+                           << " J/kg/s; power imbalance " << l_own[2] << " / " << l_sym[2]);
+  REQUIRE(l_own[1] == 0.0);
+  CHECK(l_own[0] == 0.0);
+  CHECK(std::abs(l_sym[0]) > 1e3);  // the symmetric form heats (or cools) it
+  CHECK(l_own[2] < 1e-12);
+  CHECK(l_sym[2] < 1e-12);
 }

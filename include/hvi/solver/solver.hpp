@@ -15,6 +15,7 @@
 ///   dv_i/dt   = sum_j m_j (sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I) grad_i W_ij
 ///   de_i/dt   = (1/rho_i) sigma_i : D_i + 1/2 sum_j m_j Pi_ij v_ij . grad_i W_ij   (energy_form::per_particle)
 ///   de_i/dt   = -1/2 sum_j m_j v_ij . (sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I) grad_i W_ij  (::symmetric)
+///   de_i/dt   = -sum_j m_j v_ij . (sigma_i/rho_i^2 - Pi_ij I/2) grad_i W_ij                   (::own_stress)
 ///
 /// with sigma = -p I + S, S the deviatoric stress of materials whose strength
 /// model carries one (updated per particle with the Jaumann rate and a
@@ -144,7 +145,23 @@ struct symmetry_plane {
 ///    kept total energy to 3% over 6 us where per_particle drifted 15%
 ///    (tests/data/composite_design.md); the power balance of both forms is
 ///    measured in tests/test_stability.cpp.
-enum class energy_form { per_particle, symmetric };
+///  - own_stress: de_i/dt = -sum_j m_j v_ij . (sigma_i/rho_i^2) grad_i W_ij +
+///    1/2 sum_j m_j Pi_ij v_ij . grad_i W_ij, each particle the pair work of
+///    its own stress (and half the viscous work): the pair form of the
+///    per-particle stress power (Monaghan 1992's energy equation with P_i/rho_i^2
+///    alone, extended to the stress tensor). Summed over a pair, the two
+///    sides' work is the symmetric form's, so total energy is conserved
+///    exactly by the spatial scheme as with `symmetric` (also in the
+///    conservative axisymmetric form, where the own side carries the
+///    neighbour's area mass m_j; tests/test_stability.cpp measures both), but a
+///    particle with no stress (a fully cracked composite point, a failed
+///    metal particle) receives no work from its neighbours' stresses, only its
+///    viscous heating. Why it was added (2026-12-14): with `symmetric`, a
+///    debris point of the Lassig DM2 run at h = 0.15 mm, every direction
+///    cracked open and stress-free at 0.16 rho0, was heated by its
+///    neighbours to e = 8.9e7 J/kg (18x the impact's specific energy) and
+///    its solid's sound speed, 2.4e5 m/s, set a 1e-10 s time step.
+enum class energy_form { per_particle, symmetric, own_stress };
 
 /// Discretisation of the axisymmetric momentum and energy equations (used
 /// only in geometry::axisymmetric; see geometry/axisymmetric.hpp).
@@ -275,7 +292,9 @@ struct sph_options {
   /// particles; the real particles lie on the side x[axis] >= position.
   std::vector<symmetry_plane> symmetry{};
   /// Form of the energy equation (see energy_form): `symmetric` (default:
-  /// exact total-energy conservation by the spatial scheme) or `per_particle`.
+  /// exact total-energy conservation by the spatial scheme), `own_stress`
+  /// (exact too; each particle takes the work of its own stress) or
+  /// `per_particle`.
   energy_form energy = energy_form::symmetric;
   /// Discretisation of the axisymmetric equations (see axisymmetric_form).
   axisymmetric_form axisymmetric = axisymmetric_form::area_mass;
@@ -1377,7 +1396,14 @@ class solver {
       if constexpr (DevP) SgW += mq * (Sp * g);
       if constexpr (DevQ) SgW += mqw * (Sq * g);
       acc.a += SgW - (cw + 0.5 * (mq + mqw) * Pi) * g;
-      acc.de += (cw + mq * Pi) * vgW - v.dot(SgW);
+      if (own_energy()) {
+        // Twice the own side (halved in finish_rates): m_j sigma_p/rho_p^2, the area mass m_j.
+        real de = (2.0 * mq * pr2p + mq * Pi) * vgW;
+        if constexpr (DevP) de -= 2.0 * mq * v.dot(Sp * g);
+        acc.de += de;
+      } else {
+        acc.de += (cw + mq * Pi) * vgW - v.dot(SgW);
+      }
     } else if constexpr (DevP || DevQ) {
       const real coef = pr2p + pr2q + Pi;
       // Deviatoric part of (sigma_p/rho_p^2 + sigma_q/rho_q^2) grad W.
@@ -1387,11 +1413,17 @@ class solver {
       else Spq = Sq;
       const vec<D> SgW = Spq * g;
       acc.a += mq * (SgW - coef * g);
-      acc.de += mq * (coef * vgW - v.dot(SgW));
+      if (own_energy()) {
+        real de = (2.0 * pr2p + Pi) * vgW;
+        if constexpr (DevP) de -= 2.0 * v.dot(Sp * g);
+        acc.de += mq * de;
+      } else {
+        acc.de += mq * (coef * vgW - v.dot(SgW));
+      }
     } else {
       const real coef = pr2p + pr2q + Pi;
       acc.a -= (mq * coef) * g;
-      acc.de += mq * coef * vgW;
+      acc.de += mq * (own_energy() ? (2.0 * pr2p + Pi) * vgW : coef * vgW);
     }
     if constexpr (DevP || DevQ) {
       if (art) {
@@ -1406,7 +1438,12 @@ class solver {
         const vec<D> RgW = fn * (Rpq * g);
         const real w = v.dot(RgW);
         acc.a += mass * RgW;
-        acc.de -= mass * w;
+        if (own_energy()) {
+          // Twice the own side's work: m_q R_p in both the weighted and the planar form.
+          if (Rp) acc.de -= 2.0 * mq * fn * v.dot(*Rp * g);
+        } else {
+          acc.de -= mass * w;
+        }
         acc.de_visc -= mass * w;
       }
     }
@@ -1415,6 +1452,9 @@ class solver {
         for (int b = 0; b < D; ++b) acc.L(a, b) -= Vq * (v[a] * g[b]);
     if (opt_.xsph > 0.0) acc.xsph -= (mq * inv_rhobar * W) * v;  // (v_q - v_p) = -v
   }
+
+  // True when the pair loops book each side's own stress work (energy_form::own_stress).
+  HVI_ALWAYS_INLINE bool own_energy() const noexcept { return opt_.energy == energy_form::own_stress; }
 
   // Shared quantities of one pair p, q within the support: viscosity Pi and
   // mu (Monaghan 1992, file comment), from v . x, the squared distance and h_pq.
@@ -1600,7 +1640,12 @@ class solver {
       // neighbour, with opposite sign for F: computed once.
       const real coef = pi_r2 + bb.pr2[j] + Pi;
       vec<D> F = -coef * gW;
+      // E: the pair work per unit mass of the neighbour for the symmetric
+      // form (the same for both sides); Ei, Ej: each side's own (twice, as
+      // the accumulated de is halved) for energy_form::own_stress, Ei + Ej = 2 E.
+      const bool own = own_energy();
       real E = coef * vgW;
+      real Ei = (2.0 * pi_r2 + Pi) * vgW, Ej = (2.0 * bb.pr2[j] + Pi) * vgW;
       real Ev = Pi * vgW;
       if constexpr (devA || devB) {
         mat<D> Spq;
@@ -1610,6 +1655,10 @@ class solver {
         const vec<D> SgW = Spq * gW;
         F += SgW;
         E -= vij.dot(SgW);
+        if (own) {
+          if constexpr (devA) Ei -= 2.0 * vij.dot(Si_r2 * gW);
+          if constexpr (devB) Ej -= 2.0 * vij.dot(Sj * gW);
+        }
         if (art) {
           mat<D> Rpq = mat<D>::Zero();
           if (Ri) Rpq = *Ri;
@@ -1619,12 +1668,17 @@ class solver {
           F += RgW;
           E -= w;
           Ev -= w;
+          if (own) {
+            if (Ri) Ei -= 2.0 * fn * vij.dot(*Ri * gW);
+            if (Rj) Ej -= 2.0 * fn * vij.dot(*Rj * gW);
+          }
         }
       }
+      if (!own) Ei = Ej = E;
       acc.a += mj * F;
       bj.a -= mi * F;
-      acc.de += mj * E;
-      bj.de += mi * E;
+      acc.de += mj * Ei;
+      bj.de += mi * Ej;
       acc.de_visc += mj * Ev;
       bj.de_visc += mi * Ev;
       acc.div += bb.vol[j] * vgW;
