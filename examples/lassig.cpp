@@ -13,7 +13,13 @@
 // decisions of 2026-12-13 (composite_design.md, "DM2 after the Lassig runs")
 // DM2 perforates at 3100 m/s (coarse h = 0.5 mm: v_res 653 m/s, experiment
 // 679) where it used to stop the sphere; the report generator and the latest
-// report are in tests/validation/ (README.md there).
+// report are in tests/validation/ (README.md there). Since the near-axis hoop
+// deviator of 2026-12-14 (solver::axis_hoop_deviator) DM2 at h = 0.5 mm,
+// radius 20 mm no longer perforates at 2052-2453 m/s and caps nothing; at the
+// thesis' h = 0.15 mm the time step still falls to ~1e-10 s after 6-8 us
+// (near-axis composite points whose solid stays compressed behind open
+// cracks: composite_design.md, session 9), so the thesis-resolution set has
+// not been run. DM1 remains a runaway (same file, "DM1: the runaway, traced").
 // --set NAME=VALUE overrides target-card constants (the thesis'
 // sensitivity variants). --impactor-strength-scale K multiplies the
 // impactor's Steinberg-Guinan yield (Y0, Ymax, Y_p) by K: the Al 1100-O

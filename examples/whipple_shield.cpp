@@ -167,9 +167,13 @@
 //   DM2 (2026-12-14: a cracked point carries the solid's stress on its
 //        share of the plane; composite_design.md, last section)
 //              perf.   perf. (own fragments)  not perf.   +1.16%   0           70 (0.258 g)      350 s
+//   DM2 (2026-12-14: near the axis the cylindrical terms take the hoop
+//        deviator drawn towards the radial one, solver::axis_hoop_deviator)
+//              perf.   perf. (own fragments)  not perf.   +0.11%   0           68 (0.247 g)      416 s (1 thread)
 // (wall: two runs side by side on the shared 2-core machine; the DM2 default alone on the idle machine: 8 min 22 s
 // before the 2026-12-13 DM2 change; after it 513 s, 67 012 steps, beside other jobs; after the 2026-12-14
-// change 350 s, 67 655 steps, mostly alone.) DM2 and KFRP
+// change 350 s, 67 655 steps, mostly alone; after the axis change 416 s, 66 249 steps, one thread beside another
+// single-threaded job. KFRP and DM1 were not re-run after the 2026-12-14 changes.) DM2 and KFRP
 // agree with the thesis on every flag, with energy kept to about 1%. DM1's
 // Chen-yield stuffing oscillates without bound, as in the Lassig scene and
 // the material-point test (issue notes): its result is not physical.
