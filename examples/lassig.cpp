@@ -413,7 +413,7 @@ int main(int argc, char** argv) {
     hvi::require_in("", "max-velocity-factor", o.max_velocity_factor, 1.0, 100.0);
     hvi::require_in("", "impactor-strength-scale", o.impactor_strength_scale, 0.1, 10.0);
     hvi_examples::require_one_of("axisymmetric-form", o.axisymmetric_form, {"area-mass", "conservative"});
-    hvi_examples::require_one_of("energy-form", o.energy_form, {"symmetric", "own-stress", "per-particle"});
+    hvi_examples::energy_form_of(o.energy_form);  // checks the name
     hvi_examples::require_one_of("pair-loop", o.pair_loop, {"gather", "symmetric"});
     if (o.h_mm == 0.0) o.h_mm = o.model == "DM2" ? 0.15 : 0.10;
     hvi::require_in("", "h", o.h_mm, 0.02, 1.0);

@@ -105,7 +105,7 @@ inline void validate(options& o) {
     require_in("", "diameter", o.diameter_mm, 0.5, 50.0);
     require_in("", "velocity", o.velocity, 100.0, 15000.0);
     hvi_examples::require_one_of("stuffing", o.stuffing, {"DM1", "DM2", "KFRP"});
-    hvi_examples::require_one_of("energy-form", o.energy_form, {"per-particle", "symmetric", "own-stress"});
+    hvi_examples::energy_form_of(o.energy_form);  // checks the name
     hvi_examples::require_one_of("axisymmetric-form", o.axisymmetric_form, {"area-mass", "conservative"});
     hvi_examples::require_one_of("expansion-gamma", o.expansion_gamma, {"constant", "autodyn"});
     if (o.stuffing_thickness_option == nullptr || o.stuffing_thickness_option->count() == 0) o.stuffing_mm = o.stuffing == "KFRP" ? 5.7 : 9.6;

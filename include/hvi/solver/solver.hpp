@@ -1283,6 +1283,7 @@ class solver {
     // rate, force or work), since a lone SPH ring near the axis stands for a
     // fragment, not a hoop (see geometry/axisymmetric.hpp).
     [[maybe_unused]] const bool isolated = acc.n_real == 0;
+    [[maybe_unused]] real hoop_dS = 0;  // axis_hoop_deviator - S_tt (its work enters per_particle below)
     if constexpr (hoop) if (!isolated) {
       const real r = radius(ba, i), vr = ba.v[i][1];
       ba.drho[i] -= ba.rho[i] * vr / r;
@@ -1290,6 +1291,7 @@ class solver {
       [[maybe_unused]] real S_tt = 0;
       if constexpr (BodyA::has_deviatoric) {
         S_tt = axis_hoop_deviator(ba, i);
+        hoop_dS = S_tt - ba.S[i](2, 2);
         sigma_tt += S_tt;
       }
       if (opt_.axisymmetric == axisymmetric_form::conservative) {
@@ -1315,8 +1317,8 @@ class solver {
       real de = 0.5 * acc.de_visc;
       if constexpr (hoop && BodyA::has_deviatoric) {
         // The work of the near-axis hoop deviator's change (axis_hoop_deviator), which the
-        // particle's own stress power S:L does not contain.
-        if (!isolated) de += (axis_hoop_deviator(ba, i) - ba.S[i](2, 2)) * ba.v[i][1] / (ba.rho[i] * radius(ba, i));
+        // particle's own stress power S:L does not contain (0 for an isolated particle).
+        de += hoop_dS * ba.v[i][1] / (ba.rho[i] * radius(ba, i));
       }
       if constexpr (!BodyA::is_point) {
         de += ba.pr2[i] * ba.drho[i];  // -(p/rho) div v = (p/rho^2) drho/dt
