@@ -179,6 +179,48 @@ TEST_CASE("boundary: a clamped ring held in the impact direction only keeps that
   CHECK(max_vx_free > 100.0);  // the impact did load the plate
 }
 
+TEST_CASE("time-step controls: a particle with no neighbour does not limit the step", "[controls]") {
+  // solver::limit: a particle whose neighbour list holds only itself
+  // interacts with nothing until the next list rebuild, so its CFL condition
+  // is void. A slab of 50 particles plus one over-compressed particle (its
+  // sound speed gives a smaller step): far away it must not set the step,
+  // within reach it must; alone it still gives a finite step.
+  using M = cards::metal_hydro;
+  const double dx = 0.02e-3;
+  auto scene = [&](double x_lone, bool with_slab) {
+    body<1, M> b("slab", cards::as_hydro(cards::al6061_t6()));
+    if (with_slab) scene::detail::fill_line(b, 0.0, 50, dx, 0.0, dx);
+    scene::detail::fill_line(b, x_lone, 1, dx, 0.0, dx);
+    b.rho.back() *= 1.6;
+    return b;
+  };
+  sph_options o;
+  const std::size_t lone = 50;
+  body<1, M> plain("slab", cards::as_hydro(cards::al6061_t6()));
+  scene::detail::fill_line(plain, 0.0, 50, dx, 0.0, dx);
+  solver<policies<geometry::planar_1d>, M> slab(o, std::move(plain));
+  slab.step();
+  const double dt_slab = slab.last_dt();
+  // Within reach (next to the slab's end): the outlier sets the step.
+  solver<policies<geometry::planar_1d>, M> near(o, scene(50 * dx, true));
+  REQUIRE(near.limit().particle == lone);  // before the first lists, every particle counts
+  const double dt_outlier = near.limit().dt;
+  REQUIRE(dt_outlier < 0.8 * dt_slab);
+  near.step();
+  CHECK(near.last_dt() == Approx(dt_outlier).epsilon(1e-12));
+  // 1 m away (nothing within its reach): the slab's own step.
+  solver<policies<geometry::planar_1d>, M> far(o, scene(1.0, true));
+  far.step();
+  CHECK(far.last_dt() == Approx(dt_slab).epsilon(1e-12));
+  CHECK(far.limit().particle != lone);
+  // Alone: its own step, finite.
+  solver<policies<geometry::planar_1d>, M> alone(o, scene(1.0, false));
+  const double dt_alone = alone.limit().dt;
+  alone.step();
+  CHECK(std::isfinite(alone.last_dt()));
+  CHECK(alone.last_dt() == Approx(dt_alone).epsilon(1e-12));
+}
+
 TEST_CASE("time-step controls: freezing the particle below dt_min lets the run go on, accounted", "[controls]") {
   using M = cards::metal_hydro;
   const double dx = 0.02e-3;

@@ -467,9 +467,27 @@ class solver {
     std::string body_name, material;  ///< names for reports
   };
   /// Computes the CFL limit and the limiting particle.
+  ///
+  /// A particle whose neighbour list holds nothing but itself (no particle,
+  /// real or mirror ghost, within the search radius plus the Verlet skin) is
+  /// left out: it interacts with nothing until the lists are rebuilt, and by
+  /// the skin criterion (neighbour/verlet.hpp) nothing can enter its kernel
+  /// support before that rebuild, so no signal crosses it and its state does
+  /// not change (zero velocity gradient, no pair forces). Its CFL condition
+  /// is then void. Only when every particle is isolated does the isolated
+  /// particles' minimum apply (so a scene of lone particles keeps a finite
+  /// step). Why (2026-12-20): in the axisymmetric Lassig runs one front-face
+  /// particle of the target, spalled backwards as a lone ring, set the step
+  /// of the whole run: its area mass, and with it its smoothing length,
+  /// shrinks as its radius grows (6.4e-10 s at 22 us, h = 0.25 mm, against
+  /// 1.9e-9 s for the rest of the scene).
   dt_limit limit() const {
-    dt_limit lim;
+    dt_limit lim, lone;
     lim.dt = opt_.dt_max;
+    lone.dt = opt_.dt_max;
+    const auto& lists = nb_.lists();
+    const bool have_lists = lists.size() >= offsets_[n_bodies];
+    bool any_connected = false;
     for_each_body([&](const auto& bd, std::size_t k) {
       const auto& fz = frozen_[k];
       for (std::size_t i = 0; i < bd.size(); ++i) {
@@ -477,19 +495,23 @@ class solver {
         real s = bd.c[i] + 1.2 * (opt_.alpha * bd.c[i] + opt_.beta * bd.mu_max[i]);
         if (opt_.cfl_includes_particle_speed) s += bd.v[i].norm();
         const real dt = opt_.cfl * bd.h[i] / s;
-        if (dt < lim.dt) {
-          lim.dt = dt;
-          lim.body = k;
-          lim.particle = i;
-          lim.speed = s;
-          lim.c = bd.c[i];
-          lim.mu = bd.mu_max[i];
-          lim.h = bd.h[i];
-          lim.rho = bd.rho[i];
-          lim.x = bd.x[i];
+        const bool isolated = have_lists && lists[offsets_[k] + i].size() <= 1;
+        any_connected = any_connected || !isolated;
+        dt_limit& to = isolated ? lone : lim;
+        if (dt < to.dt) {
+          to.dt = dt;
+          to.body = k;
+          to.particle = i;
+          to.speed = s;
+          to.c = bd.c[i];
+          to.mu = bd.mu_max[i];
+          to.h = bd.h[i];
+          to.rho = bd.rho[i];
+          to.x = bd.x[i];
         }
       }
     });
+    if (!any_connected) lim = lone;
     // Names only once, for the limiting particle (not per new minimum).
     for_each_body([&](const auto& bd, std::size_t k) {
       if (k != lim.body) return;
