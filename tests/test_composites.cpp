@@ -438,6 +438,64 @@ bool stretch_until_11_fails(const M& m, S& st, const mat3& L) {
   return m.failure.normal_failed(st.failure, 0);
 }
 
+TEST_CASE("composites: a failed direction under compression unloads its solid before its crack opens (no ratchet)",
+          "[composites][failure]") {
+  // Step 2a, unloading first (orthotropic_point.hpp, 2026-12-20). DM2 fails
+  // through the thickness in tension, is then compressed by 0.3 (log strain)
+  // in uniaxial strain and stretched back by 0.3, three times. The crack is
+  // closed and the solid compressed at the turn, so the stretch must first
+  // release the solid (a compressive nominal stress that falls to zero, the
+  // compression work returned) and open the crack only beyond that. Before,
+  // the stretch opened the crack at once: the solid stayed at 1.35 rho0 with
+  // 8e5 J/kg and -5 GPa of lateral stress at the starting density, every
+  // cycle; that is still the default (crack_unloading = 0), checked last.
+  auto spec = cards::dm2_spec();
+  cards::set(spec, "crack_unloading", 1.0);
+  const auto dm2 = cards::build(spec);
+  REQUIRE(dm2.unload_before_opening);
+  auto st = dm2.initial_state();
+  mat3 L = mat3::Zero();
+  L(0, 0) = 1e3;
+  REQUIRE(stretch_until_11_fails(dm2, st, L));
+  const double rho_s0 = st.solid_density(), e0 = st.e;
+  for (int cycle = 0; cycle < 3; ++cycle) {
+    L(0, 0) = -1e3;
+    for (int k = 0; k < 3000; ++k) dm2.update(st, L, 1e-7, 1e-3);
+    const double e_peak = st.e;
+    REQUIRE(st.open[0] == 0.0);
+    REQUIRE(st.stress(0) < -1e9);
+    L(0, 0) = 1e3;
+    bool carried_half_way = false;
+    for (int k = 0; k < 3000; ++k) {
+      dm2.update(st, L, 1e-7, 1e-3);
+      if (k == 1000) carried_half_way = st.stress(0) < -1e8 && st.open[0] == 0.0;
+    }
+    INFO("cycle " << cycle << ": solid density " << st.solid_density() << " (start " << rho_s0 << "), e " << st.e
+                  << " (start " << e0 << ", peak " << e_peak << "), open " << st.open[0] << ", sigma22 " << st.stress(1));
+    CHECK(carried_half_way);
+    CHECK(st.solid_density() == Approx(rho_s0).epsilon(0.02));
+    CHECK(std::abs(st.e - e0) < 1e-3 * (e_peak - e0));
+    CHECK(std::abs(st.stress(1)) < 2e7);  // the lateral stress is released with the solid (before: -5.3 GPa)
+    CHECK(st.stress(0) == 0.0);
+  }
+  // The default card opens the crack at once: the solid stays compressed.
+  const auto dflt = cards::dm2();
+  REQUIRE_FALSE(dflt.unload_before_opening);
+  auto sd = dflt.initial_state();
+  L(0, 0) = 1e3;
+  REQUIRE(stretch_until_11_fails(dflt, sd, L));
+  for (int ph = 0; ph < 2; ++ph) {
+    L(0, 0) = ph == 0 ? -1e3 : 1e3;
+    for (int k = 0; k < 3000; ++k) dflt.update(sd, L, 1e-7, 1e-3);
+  }
+  INFO("default: solid density " << sd.solid_density() << ", open " << sd.open[0]);
+  CHECK(sd.solid_density() > 1.3 * rho_s0);
+  CHECK(sd.open[0] == Approx(0.3).epsilon(0.01));
+  // crack_unloading takes 0 or 1.
+  cards::set(spec, "crack_unloading", 2.0);
+  CHECK_THROWS_WITH(cards::build(spec), Contains("crack_unloading"));
+}
+
 TEST_CASE("composites: a cracked point carries the solid's stress on the solid's share of each plane",
           "[composites][failure]") {
   // Decision 2d (orthotropic_point.hpp): with cracks open by sum(open), the

@@ -25,7 +25,9 @@
 ///      elastic increment; a compressive increment first closes the crack
 ///      and only its remainder strains the solid. The solid's density for
 ///      the EOS is rho_solid = rho exp(-(open_11 + open_22 + open_33)), and
-///      an open direction carries no stress. Without this the opening of a
+///      an open direction carries no stress. (Option `unload_before_opening`:
+///      a tensile increment across a closed crack first unloads the solid's
+///      compression; off by default, see the member.) Without this the opening of a
 ///      delaminated (failed 11) point entered the Anderson volumetric/
 ///      deviatoric split as elastic strain: at 4x expansion the point still
 ///      carried -6 GPa through-thickness compression from the in-plane
@@ -166,6 +168,14 @@ struct orthotropic_material {
   /// (sigma_jj - sigma_dd) dlambda is positive), perfectly plastic: the
   /// compression in excess of the confinement stays at X_c.
   real kink_stress = 0;
+  /// Step 2a's unloading (hvi's option, off by default): a tensile increment
+  /// across a failed direction whose crack is closed first unloads the
+  /// solid's compression there and opens the crack only beyond sigma_dd = 0.
+  /// Right at the material point (a compress-release cycle is reversible,
+  /// test "a failed direction under compression unloads its solid before its
+  /// crack opens"), but in the Lassig runs it threw the impactor back (see
+  /// step 2a and composite_design.md, 2026-12-20), so not the default.
+  bool unload_before_opening = false;
 
   /// Reference density [kg/m^3].
   real rho0() const noexcept { return coupling.rho0(); }
@@ -217,8 +227,65 @@ struct orthotropic_material {
         const real o = open[d] + de(d);
         open[d] = std::max(o, 0.0);
         de_el(d) = std::min(o, 0.0);
-        open_sum += open[d];
       }
+      // 2a, unloading first (option `unload_before_opening`, off by default;
+      // 2026-12-20): a tensile increment across a failed direction whose
+      // crack is closed (open[d] == 0 at the start) and whose solid is in
+      // compression there first unloads the solid, and only the part beyond
+      // sigma_dd = 0 opens the crack (crack faces in contact under
+      // compression separate only when the contact stress has gone). Without
+      // it every tensile increment opens the crack at once, so a rattling
+      // point ratchets: each compressive half-cycle compresses the solid
+      // (work in), each tensile one opens the crack with the solid still
+      // compressed (no work out); at h = 0.15 mm a Lassig DM2 point so reached
+      // 2.6 rho0 in its solid at 0.3-1.9 rho0 of SPH density (composite_design.md,
+      // session 9). With it, the Lassig DM2 runs at h = 0.5 mm no longer
+      // perforate at 3100 and 3532 m/s and throw the impactor back (its axial
+      // momentum -7% to -13% of m v0 at every speed, 6591 m/s included), so it
+      // is not the default (composite_design.md, 2026-12-20). The split a in
+      // [0, de(d)] that strains the solid is the root of the elastic trial's
+      // sigma_dd (with step 2b's mean), by the Illinois regula falsi.
+      for (int d = 0; d < 3; ++d) {
+        if (!unload_before_opening || !failure.normal_failed(s.failure, d) || s.open[d] > 0.0 || de(d) <= 0.0 ||
+            !(s.stress_eff(d) < 0.0))
+          continue;
+        auto sigma_dd = [&](real a) {
+          voigt::vector de_a = de_el;
+          de_a(d) = a;
+          std::array<real, 3> op = open;
+          op[d] = de(d) - a;
+          const real rs = rho_new * std::exp(op[0] + op[1] + op[2]);
+          const voigt::vector tr = coupling.stress(s.eps_d + eos::strain_deviator(de_a), rs, e_pred);
+          return tr(d) - (tr(0) + tr(1) + tr(2)) / 3.0 - coupling.eos().evaluate(rs, e_pred).p;
+        };
+        real a_hi = de(d), f_hi = sigma_dd(a_hi);
+        real a = a_hi;
+        if (f_hi > 0.0) {
+          real a_lo = 0.0, f_lo = sigma_dd(0.0);
+          if (f_lo >= 0.0) {
+            a = 0.0;
+          } else {
+            int side = 0;
+            for (int it = 0; it < 40; ++it) {
+              a = (a_lo * f_hi - a_hi * f_lo) / (f_hi - f_lo);
+              const real f = sigma_dd(a);
+              if (std::abs(f) <= 1e-9 * std::max(std::abs(f_lo), std::abs(f_hi)) || a_hi - a_lo <= 1e-12 * de(d)) break;
+              if (f < 0.0) {
+                a_lo = a, f_lo = f;
+                if (side == -1) f_hi *= 0.5;
+                side = -1;
+              } else {
+                a_hi = a, f_hi = f;
+                if (side == 1) f_lo *= 0.5;
+                side = 1;
+              }
+            }
+          }
+        }
+        de_el(d) = a;
+        open[d] = de(d) - a;
+      }
+      for (int d = 0; d < 3; ++d) open_sum += open[d];
     }
     const real rho_solid = any_failed ? rho_new * std::exp(open_sum) : rho_new;
     const voigt::vector eps_trial = s.eps_d + eos::strain_deviator(de_el);
@@ -362,6 +429,7 @@ struct orthotropic_material {
     out.set("specific_heat_JkgK", cv);
     out.set("reference_temperature_K", T0);
     out.set("in_plane_kink_stress_Pa", kink_stress);
+    out.set("crack_unloading", unload_before_opening ? 1 : 0);
     strength.describe(out);
     failure.describe(out);
   }

@@ -56,6 +56,11 @@ struct formulation {
   /// orthotropic_material::kink_stress [Pa]: in-plane compressive kinking
   /// stress, 0 none (the thesis' cards; dm2_spec() sets hvi's DM2 value).
   double in_plane_kink_stress_Pa = 0.0;
+  /// orthotropic_material::unload_before_opening: 1 lets a tensile increment
+  /// across a failed, closed direction unload the solid's compression before
+  /// the crack opens; 0 (default) opens the crack at once (composite_design.md,
+  /// 2026-12-20: measured, not the default).
+  int crack_unloading = 0;
 };
 
 /// A data card with its formulation switches, as `set()` edits it.
@@ -81,6 +86,14 @@ inline int mode_in(std::string_view owner, std::string_view name, int v, int hi)
 /// Validates in_plane_kink_stress_Pa: 0 (none) or in (0, 1e10].
 inline real kink_of(std::string_view owner, const formulation& f) {
   return require_in(owner, "in_plane_kink_stress_Pa", f.in_plane_kink_stress_Pa, 0.0, 1e10);
+}
+
+/// Applies the formulation switches every composite card shares (the
+/// kinking stress, the crack unloading) to a built material, validated.
+template <class M>
+void apply_common_form(M& m, std::string_view owner, const formulation& f) {
+  m.kink_stress = kink_of(owner, f);
+  m.unload_before_opening = mode_in(owner, "crack_unloading", f.crack_unloading, 1) == 1;
 }
 
 inline strength::chen_yield build_chen(std::string_view owner, const data::chen_yield_constants& k,
@@ -143,7 +156,7 @@ inline composite_shock_chen build(const composite_spec<data::shock_chen_softenin
   auto m = detail::build_common<composite_shock_chen>(c, [&] { return eos::mie_gruneisen::from(c.name, c.eos); });
   m.strength = detail::build_chen(c.name, c.strength, s.form);
   m.failure = detail::build_softening(c.name, c.failure);
-  m.kink_stress = detail::kink_of(c.name, s.form);
+  detail::apply_common_form(m, c.name, s.form);
   return m;
 }
 
@@ -156,7 +169,7 @@ inline composite_shock_von_mises build(const composite_spec<data::shock_von_mise
                                                      units::si(c.strength.yield_stress),
                                                      static_cast<strength::von_mises_mode>(vm));
   m.failure = detail::build_material_stress(c.name, c.failure);
-  m.kink_stress = detail::kink_of(c.name, s.form);
+  detail::apply_common_form(m, c.name, s.form);
   return m;
 }
 
@@ -169,7 +182,7 @@ inline composite_polynomial_chen build(const composite_spec<data::polynomial_che
   });
   m.strength = detail::build_chen(c.name, c.strength, s.form);
   m.failure = detail::build_softening(c.name, c.failure);
-  m.kink_stress = detail::kink_of(c.name, s.form);
+  detail::apply_common_form(m, c.name, s.form);
   return m;
 }
 
@@ -273,6 +286,7 @@ inline bool set_softening(data::orthotropic_softening_constants& k, std::string_
 
 inline bool set_formulation_common(formulation& f, std::string_view n, double v) {
   if (n == "in_plane_kink_stress_Pa") f.in_plane_kink_stress_Pa = v;
+  else if (n == "crack_unloading") f.crack_unloading = static_cast<int>(v);
   else return false;
   return true;
 }
@@ -296,7 +310,7 @@ inline void set(composite_spec<data::shock_chen_softening>& s, std::string_view 
       detail::set_softening(s.data.failure, name, v))
     return;
   detail::unknown_setting(s.data.name, name,
-                          "the common keys (E11_Pa ...), in_plane_kink_stress_Pa, c0_mps, s1, gruneisen, a11..a66, master_stress_Pa[i], "
+                          "the common keys (E11_Pa ...), in_plane_kink_stress_Pa, crack_unloading, c0_mps, s1, gruneisen, a11..a66, master_stress_Pa[i], "
                           "master_plastic_strain[i], fracture_energy_*_Jm2, damage_coupling, chen_pressure_mode, "
                           "master_extension");
 }
@@ -312,7 +326,7 @@ inline void set(composite_spec<data::shock_von_mises_material_stress>& s, std::s
   else if (name == "von_mises_mode") s.form.von_mises_mode = static_cast<int>(v);
   else
     detail::unknown_setting(s.data.name, name,
-                            "the common keys (E11_Pa ...), in_plane_kink_stress_Pa, c0_mps, s1, gruneisen, yield_stress_Pa, "
+                            "the common keys (E11_Pa ...), in_plane_kink_stress_Pa, crack_unloading, c0_mps, s1, gruneisen, yield_stress_Pa, "
                             "shear_modulus_Pa, von_mises_mode");
 }
 
@@ -323,7 +337,7 @@ inline void set(composite_spec<data::polynomial_chen_softening>& s, std::string_
       detail::set_softening(s.data.failure, name, v))
     return;
   detail::unknown_setting(s.data.name, name,
-                          "the common keys (E11_Pa ...), in_plane_kink_stress_Pa, A1_Pa, A2_Pa, A3_Pa, B0, B1, T1_Pa, T2_Pa, a11..a66, "
+                          "the common keys (E11_Pa ...), in_plane_kink_stress_Pa, crack_unloading, A1_Pa, A2_Pa, A3_Pa, B0, B1, T1_Pa, T2_Pa, a11..a66, "
                           "master_stress_Pa[i], master_plastic_strain[i], fracture_energy_*_Jm2, damage_coupling, "
                           "chen_pressure_mode, master_extension");
 }
