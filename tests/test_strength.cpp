@@ -1,8 +1,10 @@
 // Strength (deviatoric update, elastic, von Mises, Steinberg–Guinan) and the
 // hydrostatic tensile (pmin) failure policy, as material-point updates.
 #include <catch2/catch.hpp>
+#include <Eigen/LU>
 #include <cmath>
 #include <map>
+#include <random>
 #include <string>
 
 #include "hvi/core/units.hpp"
@@ -57,6 +59,30 @@ struct sink {
 };
 
 }  // namespace
+
+TEST_CASE("incremental rotation: the closed-form Cayley transform equals (I - K)^-1 (I + K) and is orthogonal",
+          "[strength][deviatoric]") {
+  // incremental_rotation evaluates the Hughes-Winget rotation in closed form;
+  // here against the explicit 3x3 inversion it replaced, for random spins of
+  // 1e-3 to 1e3 rad per step (K = dt/2 W up to ~1e3), and Q Q^T = I.
+  std::mt19937 gen(7);
+  std::normal_distribution<double> nd;
+  double worst = 0, worst_orth = 0;
+  for (int k = 0; k < 2000; ++k) {
+    mat3 L;
+    for (int i = 0; i < 9; ++i) L(i / 3, i % 3) = nd(gen) * std::pow(10.0, k % 7 - 3);
+    const mat3 W = 0.5 * (L - L.transpose());
+    const double dt = 0.3;
+    const mat3 I = mat3::Identity();
+    const mat3 ref = (I - 0.5 * dt * W).inverse() * (I + 0.5 * dt * W);
+    const mat3 Q = incremental_rotation(W, dt);
+    worst = std::max(worst, (Q - ref).cwiseAbs().maxCoeff());
+    worst_orth = std::max(worst_orth, (Q * Q.transpose() - I).cwiseAbs().maxCoeff());
+  }
+  CHECK(worst < 1e-12);
+  CHECK(worst_orth < 1e-13);
+  CHECK(incremental_rotation(mat3::Zero(), 1.0) == mat3::Identity());
+}
 
 TEST_CASE("Steinberg-Guinan: G and Y of Al 2024-T4 against hand values", "[strength][sg]") {
   const auto sg = steinberg_guinan::from("Al2024-T4", al2024_sg());
