@@ -168,13 +168,19 @@ struct orthotropic_material {
   /// (sigma_jj - sigma_dd) dlambda is positive), perfectly plastic: the
   /// compression in excess of the confinement stays at X_c.
   real kink_stress = 0;
-  /// Step 2a's unloading (hvi's option, off by default): a tensile increment
-  /// across a failed direction whose crack is closed first unloads the
-  /// solid's compression there and opens the crack only beyond sigma_dd = 0.
-  /// Right at the material point (a compress-release cycle is reversible,
-  /// test "a failed direction under compression unloads its solid before its
-  /// crack opens"), but in the Lassig runs it threw the impactor back (see
-  /// step 2a and composite_design.md, 2026-12-20), so not the default.
+  /// Step 2a's unloading (hvi's option, off by default; 2026-12-20): a
+  /// tensile increment across a failed direction whose crack is closed first
+  /// unloads the solid's compression there and opens the crack only beyond
+  /// sigma_dd = 0 (crack faces in contact separate only when the contact
+  /// stress has gone). Without it a rattling point ratchets: each compressive
+  /// half-cycle compresses the solid (work in), each tensile one opens the
+  /// crack with the solid still compressed (no work out); at h = 0.15 mm a
+  /// Lassig DM2 point so reached 2.6 rho0 in its solid. With it a
+  /// compress-release cycle is reversible (test "a failed direction under
+  /// compression unloads its solid before its crack opens"), but the Lassig
+  /// DM2 runs at h = 0.5 mm no longer perforate at 3100 and 3532 m/s and throw
+  /// the impactor back (axial momentum -7% to -13% of m v0 at every speed),
+  /// so it is not the default (composite_design.md, session 10).
   bool unload_before_opening = false;
 
   /// Reference density [kg/m^3].
@@ -229,22 +235,11 @@ struct orthotropic_material {
         de_el(d) = std::min(o, 0.0);
       }
       // 2a, unloading first (option `unload_before_opening`, off by default;
-      // 2026-12-20): a tensile increment across a failed direction whose
-      // crack is closed (open[d] == 0 at the start) and whose solid is in
-      // compression there first unloads the solid, and only the part beyond
-      // sigma_dd = 0 opens the crack (crack faces in contact under
-      // compression separate only when the contact stress has gone). Without
-      // it every tensile increment opens the crack at once, so a rattling
-      // point ratchets: each compressive half-cycle compresses the solid
-      // (work in), each tensile one opens the crack with the solid still
-      // compressed (no work out); at h = 0.15 mm a Lassig DM2 point so reached
-      // 2.6 rho0 in its solid at 0.3-1.9 rho0 of SPH density (composite_design.md,
-      // session 9). With it, the Lassig DM2 runs at h = 0.5 mm no longer
-      // perforate at 3100 and 3532 m/s and throw the impactor back (its axial
-      // momentum -7% to -13% of m v0 at every speed, 6591 m/s included), so it
-      // is not the default (composite_design.md, 2026-12-20). The split a in
-      // [0, de(d)] that strains the solid is the root of the elastic trial's
-      // sigma_dd (with step 2b's mean), by the Illinois regula falsi.
+      // why, and why not the default: the member's comment): across a failed
+      // direction whose crack is closed at the start and whose solid is in
+      // compression, the tensile increment a in [0, de(d)] that strains the
+      // solid is the root of the elastic trial's sigma_dd (with step 2b's
+      // mean), by the Illinois regula falsi; only de(d) - a opens the crack.
       for (int d = 0; d < 3; ++d) {
         if (!unload_before_opening || !failure.normal_failed(s.failure, d) || s.open[d] > 0.0 || de(d) <= 0.0 ||
             !(s.stress_eff(d) < 0.0))

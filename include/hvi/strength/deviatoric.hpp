@@ -110,14 +110,15 @@ inline mat3 jaumann_rate(const mat3& S, const mat3& L, real G) noexcept {
 /// dt/2 W and k its axial vector (K v = k x v, K^2 = k k^T - |k|^2 I),
 /// (I - K)^-1 (I + K) = I + 2 (K + K^2) / (1 + |k|^2). It agrees with the
 /// explicit inversion to 5e-14 over spins of 1e-3 to 1e3 rad per step
-/// (tests/test_strength.cpp) and costs no 3x3 inversion (2026-12-20: the
-/// inversion was 5.7% of a step on the PySPH scene, bench/PYSPH.md).
+/// (tests/test_strength.cpp) and costs no 3x3 inversion (2026-12-20: with
+/// the inversion this function took 5.7% of the perf samples of a 2-thread
+/// step on the PySPH scene; closed form 2-3% less wall time, bench/PYSPH.md).
 inline mat3 incremental_rotation(const mat3& W, real dt) noexcept {
   const real a = 0.5 * dt;
   const real kx = a * 0.5 * (W(2, 1) - W(1, 2)), ky = a * 0.5 * (W(0, 2) - W(2, 0)), kz = a * 0.5 * (W(1, 0) - W(0, 1));
-  const real f = 2.0 / (1.0 + kx * kx + ky * ky + kz * kz);
-  // K + K^2 = K + k k^T - |k|^2 I, written out.
   const real k2 = kx * kx + ky * ky + kz * kz;
+  const real f = 2.0 / (1.0 + k2);
+  // K + K^2 = K + k k^T - |k|^2 I, written out.
   mat3 Q;
   Q(0, 0) = 1.0 + f * (kx * kx - k2);
   Q(1, 1) = 1.0 + f * (ky * ky - k2);
