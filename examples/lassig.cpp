@@ -135,6 +135,7 @@ struct options {
   double max_velocity_factor = 1.5, dt_min_s = 1e-15;
   double impactor_strength_scale = 1.0;
   bool freeze = false;
+  bool energy_correction = true;  ///< hvi::sph_options::energy_correction
   std::string axisymmetric_form = "conservative", energy_form = "symmetric";
   std::string pair_loop = "gather";
   std::vector<std::string> sets;
@@ -151,7 +152,7 @@ struct options {
       << " radius_mm=" << radius_mm << " h_mm=" << h_mm << " end_time_us=" << end_time_us
       << " max_velocity_factor=" << max_velocity_factor << " dt_min_s=" << dt_min_s << " freeze=" << (freeze ? 1 : 0)
       << " axisymmetric_form=" << axisymmetric_form << " energy_form=" << energy_form << " pair_loop=" << pair_loop
-      << " impactor_strength_scale=" << impactor_strength_scale;
+      << " impactor_strength_scale=" << impactor_strength_scale << " energy_correction=" << (energy_correction ? 1 : 0);
     for (const auto& kv : sets) s << " set=" << kv;
     s << "\n";
     return s.str();
@@ -171,6 +172,7 @@ struct options {
                                        else if (k == "max_velocity_factor") max_velocity_factor = std::stod(v);
                                        else if (k == "dt_min_s") dt_min_s = std::stod(v);
                                        else if (k == "freeze") freeze = v == "1";
+                                       else if (k == "energy_correction") energy_correction = v == "1";
                                        else if (k == "axisymmetric_form") axisymmetric_form = v;
                                        else if (k == "energy_form") energy_form = v;
                                        else if (k == "pair_loop") pair_loop = v;
@@ -270,6 +272,7 @@ int run(const Target& target_mat, const options& o, const hvi::io::json_object& 
   so.freeze_below_dt_min = o.freeze;
   so.axisymmetric = hvi_examples::axisymmetric_form_of(o.axisymmetric_form);
   so.energy = hvi_examples::energy_form_of(o.energy_form);
+  so.energy_correction = o.energy_correction;
   so.pairs = hvi_examples::pair_loop_of(o.pair_loop);
   solver<policies<geometry::axisymmetric, kernel::cubic_bspline, boundary::fixed_velocity>, I, Target> s(
       so, std::move(imp), std::move(tgt), bc);
@@ -339,6 +342,7 @@ int run(const Target& target_mat, const options& o, const hvi::io::json_object& 
   if (!o.csv.empty()) io::write_snapshot_csv(o.csv, s);
   io::json_object j;
   j.set("model", o.model).set("axisymmetric_form", o.axisymmetric_form).set("energy_form", o.energy_form);
+  j.set("energy_correction", o.energy_correction);
   j.set("pair_loop", o.pair_loop);
   j.set("velocity_mps", o.velocity).set("thickness_mm", o.thickness_mm);
   j.set("settings", settings).set("impactor_strength_scale", o.impactor_strength_scale);
@@ -386,6 +390,10 @@ int main(int argc, char** argv) {
                "freeze particles whose time step falls below --dt-min and go on (accounted in the report)");
   app.add_option("--axisymmetric-form", o.axisymmetric_form,
                  "axisymmetric discretisation: conservative (default: with the symmetric energy form, momentum and energy exact) or area-mass (hvi::axisymmetric_form)")
+      ->capture_default_str();
+  app.add_option("--energy-correction", o.energy_correction,
+                 "book the step's work with the time-centred velocity, so total energy is conserved to round-off "
+                 "(true, the default; false: the plain midpoint step, which creates energy; hvi::sph_options::energy_correction)")
       ->capture_default_str();
   app.add_option("--energy-form", o.energy_form, "energy equation: symmetric, own-stress or per-particle (hvi::energy_form)")
       ->capture_default_str();

@@ -51,6 +51,7 @@ expect_exit 1 "parameter expansion-gamma" "$bin/whipple_shield" --expansion-gamm
 expect_exit 1 "parameter projectile-strength-scale" "$bin/whipple_shield" --projectile-strength-scale 0
 expect_exit 1 "parameter impactor-strength-scale" "$bin/lassig" --impactor-strength-scale 11
 expect_exit 1 "pair-loop" "$bin/lassig" --pair-loop both
+expect_exit 1 "energy-correction" "$bin/lassig" --energy-correction maybe
 rm -rf "$tmp"
 
 # --json: exactly one line on stdout, a JSON object with the documented keys.

@@ -366,3 +366,69 @@ TEST_CASE("axisymmetric: a composite ring on the axis ahead of a sphere is compr
   CHECK(off_axis > 1.3);  // a real shock
   CHECK(on_axis < 1.1 * off_axis);
 }
+
+namespace {
+// A 1 mm Al 1100-O sphere at 3100 m/s onto 1 mm of DM2 (h = dx = 0.1 mm, conservative form): the contact
+// is on the axis, where the particles pair with their mirror images.
+template <class Check>
+void small_axis_impact(energy_form ef, bool correction, int steps, Check&& check) {
+  using M = cards::metal_sg;
+  using T = std::remove_cvref_t<decltype(cards::dm2())>;
+  const double dx = 0.1e-3, R = 0.5e-3, v0 = 3100.0;
+  body<2, M> p("sphere", cards::al1100_o());
+  body<2, T> t("target", cards::dm2());
+  scene::fill_sphere<geometry::axisymmetric>(p, vec<2>(-R - 0.5 * dx, 0), R, dx, vec<2>(v0, 0), dx);
+  scene::fill_plate<geometry::axisymmetric>(t, 0.0, 1e-3, 1.5e-3, dx, dx);
+  sph_options o;
+  o.axisymmetric = axisymmetric_form::conservative;
+  o.energy = ef;
+  o.energy_correction = correction;
+  solver<policies<geometry::axisymmetric>, M, T> s(o, std::move(p), std::move(t));
+  const double e0 = s.sum().energy();
+  for (int k = 0; k < steps; ++k) {
+    s.step();
+    check(s, e0);
+  }
+}
+}  // namespace
+
+TEST_CASE("axisymmetric: the axis ghosts' forces do no work that the energy equation misses", "[axisymmetric][energy]") {
+  // The semi-discrete energy balance sum_i M_i (de_i/dt + a_i . v_i) = 0 of the conservative form with the
+  // pairwise energy forms. The axis ghosts' pair terms weight the image by its signed radius, so the two
+  // one-sided pairs i-j' and j-i' are not mirrors of each other: with the pair-split work their forces
+  // did 1-5% more work than the energy equation booked (this scene, first 60 steps), which is why their
+  // work is now the particle's own (solver pair_sum).
+  for (auto ef : {energy_form::symmetric, energy_form::own_stress}) {
+    double worst = 0;
+    small_axis_impact(ef, true, 40, [&](auto& s, double) {
+      s.rates();
+      double res = 0, scale = 0;
+      s.for_each_body([&](const auto& b, std::size_t) {
+        for (std::size_t i = 0; i < b.size(); ++i) {
+          res += b.m[i] * (b.de[i] + b.a[i].dot(b.v[i]));
+          scale += std::abs(b.m[i] * b.de[i]);
+        }
+      });
+      worst = std::max(worst, std::abs(res) / scale);
+    });
+    INFO("energy form " << static_cast<int>(ef) << ": largest |sum M (de + a.v)| / sum |M de| " << worst);
+    CHECK(worst < 1e-12);
+  }
+}
+
+TEST_CASE("time integration: the energy correction makes an impact conserve total energy to round-off",
+          "[axisymmetric][energy]") {
+  // The explicit midpoint step books the work with the stage velocity v_1/2 while the kinetic energy
+  // changes with (v_n + v_n+1)/2; sph_options::energy_correction books the difference on each particle's
+  // own internal energy. 200 steps (0.3 us) of the axis impact above.
+  auto drift = [](bool correction) {
+    double worst = 0;
+    small_axis_impact(energy_form::symmetric, correction, 200,
+                      [&](auto& s, double e0) { worst = std::max(worst, std::abs(s.sum().energy() - e0) / e0); });
+    return worst;
+  };
+  const double with = drift(true), without = drift(false);
+  INFO("largest |E - E0| / E0 over 200 steps: with the correction " << with << ", without " << without);
+  CHECK(with < 1e-12);
+  CHECK(without > 1e3 * with);  // the correction is what keeps it
+}

@@ -40,10 +40,16 @@
 /// stress and was pumped to the velocity cap bouncing off the axis
 /// (axisymmetric_form::conservative; measured in solver.hpp's notes).
 ///
-/// Conservation: with ring masses the pair forces are not exactly
-/// antisymmetric (the area masses differ from the ring masses by 2 pi r), so
-/// axial momentum and energy are conserved to the accuracy of the scheme,
-/// not to round-off (measured in tests/test_axisymmetric.cpp).
+/// Conservation: in the area-mass form (axisymmetric_form::area_mass) the
+/// pair forces with ring masses are not exactly antisymmetric (the area
+/// masses differ from the ring masses by 2 pi r), so axial momentum and
+/// energy are conserved to the accuracy of the scheme, not to round-off
+/// (measured in tests/test_axisymmetric.cpp). In the conservative form the
+/// pairs of real particles conserve both exactly; the axis ghosts' forces
+/// (one-sided, with the image's signed radius) do not conserve axial
+/// momentum, and their work is booked on the particle's own internal energy,
+/// which keeps total energy exact (test "axisymmetric: the axis ghosts'
+/// forces do no work that the energy equation misses").
 
 #include <numbers>
 

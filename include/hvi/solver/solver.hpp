@@ -56,7 +56,9 @@
 ///
 /// Integrator: explicit midpoint (predictor–corrector, second order, two
 /// right-hand-side evaluations per step): y_1/2 = y_n + dt/2 f(y_n),
-/// y_n+1 = y_n + dt f(y_1/2).
+/// y_n+1 = y_n + dt f(y_1/2); the internal energy's update books the work
+/// with the time-centred velocity (v_n + v_n+1)/2, so that a step conserves
+/// total energy to round-off (sph_options::energy_correction).
 ///
 /// Artificial stress (Monaghan 2000, J. Comput. Phys. 159:290; Gray,
 /// Monaghan & Swift 2001, Comput. Methods Appl. Mech. Engrg. 190:6641), off
@@ -170,7 +172,9 @@ enum class energy_form { per_particle, symmetric, own_stress };
 ///    radially; with ring masses M = 2 pi r m this makes the pair forces
 ///    of real particles equal and opposite (axial momentum exact) and
 ///    balances the hoop work sigma_tt v_r/(rho r) of the energy equation
-///    (total energy exact with energy_form::symmetric). Continuum limit:
+///    (total energy exact with energy_form::symmetric; the axis ghosts'
+///    forces do their work on the particle's own energy, see pair_sum, and
+///    until 2026-12-21 they did not: the scheme created energy near the axis). Continuum limit:
 ///    (1/r) div(r sigma/rho) + sigma:grad(1/rho)-terms = div(sigma)/rho plus
 ///    the cylindrical terms.
 ///  - `area_mass`: the planar sums with area masses and the cylindrical
@@ -296,6 +300,27 @@ struct sph_options {
   /// (exact too; each particle takes the work of its own stress) or
   /// `per_particle`.
   energy_form energy = energy_form::symmetric;
+  /// Time-centred work in the energy equation (default on; acts with the
+  /// pairwise forms `symmetric` and `own_stress`, not with `per_particle`).
+  /// The explicit midpoint step moves each velocity by dt a_1/2, so the
+  /// kinetic energy changes by m dt a_1/2 . (v_n + v_n+1)/2, while the pair
+  /// sums book the work with the stage velocity v_1/2 = v_n + dt/2 a_n. The
+  /// difference, m dt^2/2 a_1/2 . (a_1/2 - a_n), is an energy the scheme
+  /// creates: it is never negative on average (its mean is the square of the
+  /// acceleration's change over the step, plus a telescoping part), it
+  /// grows where accelerations rattle or jump (failure, crack opening) and
+  /// it is first order in dt there. The correction takes it from the
+  /// particle's own internal energy in the final stage,
+  ///   e_n+1 = e_n + dt de_1/2 - dt a_1/2 . ((v_n + v_n+1)/2 - v_1/2),
+  /// so that the step conserves total energy to round-off (with the velocity
+  /// cap and frozen particles accounted; test "time integration: ...").
+  /// Decision (2026-12-21): per particle rather than per pair (Owen 2014's
+  /// compatible differencing, J. Comput. Phys. 270:1, books v*_ij pair by
+  /// pair and needs the pair forces stored for a second pass): the same
+  /// total, one O(N) term. Measured, the Lassig DM2 scene at h = 0.5 mm and
+  /// 2052 m/s: the uncorrected step created 3.0% of the impact energy by
+  /// 4 us at C = 0.3, 1.4% at C = 0.15 and 0.7% at C = 0.075 (first order).
+  bool energy_correction = true;
   /// Discretisation of the axisymmetric equations (see axisymmetric_form).
   axisymmetric_form axisymmetric = axisymmetric_form::area_mass;
   /// How pairs are visited (see pair_loop): `gather` (default) or `symmetric`.
@@ -868,6 +893,7 @@ class solver {
   // y = y_n + dt * f(y): positions, velocities, densities, energies; the
   // velocity cap acts in both stages, its energy is counted in the final one.
   void advance(real dt, bool final_stage) {
+    const bool correct_energy = final_stage && opt_.energy_correction && opt_.energy != energy_form::per_particle;
     for_each_body([&](auto& bd, std::size_t k) {
       const std::size_t n = bd.size();
       const auto& fz = frozen_[k];
@@ -879,6 +905,10 @@ class solver {
           continue;
         }
         bd.x[i] = bd.x_n[i] + dt * (bd.v[i] + bd.xsph[i]);
+        // sph_options::energy_correction: a . ((v_n + v_n+1)/2 - v_1/2), with bd.v still the
+        // stage velocity the rates were evaluated with and v_n+1 before the velocity cap (the
+        // cap's energy is accounted on its own).
+        const real de_fix = correct_energy ? bd.a[i].dot(bd.v_n[i] + (0.5 * dt) * bd.a[i] - bd.v[i]) : 0.0;
         bd.v[i] = bd.v_n[i] + dt * bd.a[i];
         if constexpr (hoop) {
           // A particle that would cross the axis is reflected back: r >= 0.
@@ -900,7 +930,7 @@ class solver {
           }
         }
         bd.rho[i] = bd.rho_n[i] + dt * bd.drho[i];
-        bd.e[i] = bd.e_n[i] + dt * bd.de[i];
+        bd.e[i] = bd.e_n[i] + dt * (bd.de[i] - de_fix);
         if constexpr (std::remove_cvref_t<decltype(bd)>::is_point) {
           // Material-point model: from the start-of-step state, with the SPH
           // density and energy (which carry the viscous shock heating) as
@@ -1584,6 +1614,19 @@ class solver {
       if constexpr (devB) Sj = bb.Sr2[j].template topLeftCorner<D, D>();
       add_side<devA, devB>(acc, gW, vij, vgW, Pi, kv.W, inv_rhobar, mj, mjw, weighted, bb.vol[j], pi_r2, bb.pr2[j], Si_r2, Sj,
                            art, art_factor(art, kv.W, hij, inv_Wdp), Ri, Rb ? Rb + j : nullptr);
+    }
+    if constexpr (Ghost && hoop) {
+      // Axis ghosts in the conservative form: the work of the ghosts' forces is booked as the
+      // particle's own, de_i = -a_i(ghosts) . v_i (acc.de holds twice the rate, halved in
+      // finish_rates), like the hoop force's work. Why: the pair term weights the image's part by
+      // its signed radius (r f extended oddly across the axis, for the force's consistency near
+      // r = 0), so the image pair of j with i is not the mirror of this one with its sign: the
+      // pair-split work of the two one-sided ghost pairs i-j' and j-i' does not add up to the
+      // work their forces do, and the spatial scheme created energy near the axis. Measured
+      // (Lassig DM2 2052 m/s, h = 0.5 mm, first 0.1 us): sum M (de + a . v) was 2% of the energy
+      // exchanged per step, all of it from the ghost pairs (1.5e-2 J per step; 1e-18 J after).
+      // Planar mirror ghosts pair up exactly and keep the split form.
+      if (weighted && opt_.energy != energy_form::per_particle) acc.de = acc_out.de - 2.0 * (acc.a - acc_out.a).dot(vi);
     }
     acc_out = acc;
   }
