@@ -330,6 +330,21 @@ TEST_CASE("axisymmetric: axial momentum is kept when the stress has shear (the a
   CHECK(d2 < d1);
 }
 
+namespace {
+// An Al 1100-O sphere of radius R at 3100 m/s onto a DM2 plate (thickness T, radius Rt) on the axis, h = dx = 0.1 mm,
+// in the options o (the contact is on the axis, where the particles pair with their mirror images).
+auto axis_impact(double R, double T, double Rt, const sph_options& o) {
+  using M = cards::metal_sg;
+  using Tg = std::remove_cvref_t<decltype(cards::dm2())>;
+  const double dx = 0.1e-3, v0 = 3100.0;
+  body<2, M> p("sphere", cards::al1100_o());
+  body<2, Tg> t("target", cards::dm2());
+  scene::fill_sphere<geometry::axisymmetric>(p, vec<2>(-R - 0.5 * dx, 0), R, dx, vec<2>(v0, 0), dx);
+  scene::fill_plate<geometry::axisymmetric>(t, 0.0, T, Rt, dx, dx);
+  return solver<policies<geometry::axisymmetric>, M, Tg>(o, std::move(p), std::move(t));
+}
+}  // namespace
+
 TEST_CASE("axisymmetric: a composite ring on the axis ahead of a sphere is compressed no more than the shock off the axis",
           "[axisymmetric][composites]") {
   // A 1 mm Al 1100-O sphere at 3100 m/s onto 2 mm of DM2 (h = 0.1 mm, conservative form, symmetric energy, as the
@@ -340,17 +355,11 @@ TEST_CASE("axisymmetric: a composite ring on the axis ahead of a sphere is compr
   // (Lassig, h = 0.15 mm: 2.8 rho0 and dt 4e-11 s by 4 us). With the near-axis hoop deviator drawn towards the radial
   // one (solver::axis_hoop_deviator), the target's densest particle within one spacing of the axis stays within 10% of
   // the densest one off the axis (r > 2 spacings, the ordinary shock); before, 20% over it (1.70 against 1.42 rho0).
-  using M = cards::metal_sg;
-  using T = std::remove_cvref_t<decltype(cards::dm2())>;
-  const double dx = 0.1e-3, R = 1e-3, v0 = 3100.0;
-  body<2, M> p("sphere", cards::al1100_o());
-  body<2, T> t("target", cards::dm2());
-  scene::fill_sphere<geometry::axisymmetric>(p, vec<2>(-R - 0.5 * dx, 0), R, dx, vec<2>(v0, 0), dx);
-  scene::fill_plate<geometry::axisymmetric>(t, 0.0, 2e-3, 2e-3, dx, dx);
+  const double dx = 0.1e-3, v0 = 3100.0;
   sph_options o;
   o.axisymmetric = axisymmetric_form::conservative;
   o.v_max = 1.5 * v0;
-  solver<policies<geometry::axisymmetric>, M, T> s(o, std::move(p), std::move(t));
+  auto s = axis_impact(1e-3, 2e-3, 2e-3, o);
   const double rho0 = s.get<1>().mat.rho0();
   double on_axis = 0, off_axis = 0;
   while (s.time() < 1.2e-6) {
@@ -368,22 +377,14 @@ TEST_CASE("axisymmetric: a composite ring on the axis ahead of a sphere is compr
 }
 
 namespace {
-// A 1 mm Al 1100-O sphere at 3100 m/s onto 1 mm of DM2 (h = dx = 0.1 mm, conservative form): the contact
-// is on the axis, where the particles pair with their mirror images.
+// A 1 mm sphere onto 1 mm of DM2 (axis_impact, conservative form), stepped `steps` times with `check` after each.
 template <class Check>
 void small_axis_impact(energy_form ef, bool correction, int steps, Check&& check) {
-  using M = cards::metal_sg;
-  using T = std::remove_cvref_t<decltype(cards::dm2())>;
-  const double dx = 0.1e-3, R = 0.5e-3, v0 = 3100.0;
-  body<2, M> p("sphere", cards::al1100_o());
-  body<2, T> t("target", cards::dm2());
-  scene::fill_sphere<geometry::axisymmetric>(p, vec<2>(-R - 0.5 * dx, 0), R, dx, vec<2>(v0, 0), dx);
-  scene::fill_plate<geometry::axisymmetric>(t, 0.0, 1e-3, 1.5e-3, dx, dx);
   sph_options o;
   o.axisymmetric = axisymmetric_form::conservative;
   o.energy = ef;
   o.energy_correction = correction;
-  solver<policies<geometry::axisymmetric>, M, T> s(o, std::move(p), std::move(t));
+  auto s = axis_impact(0.5e-3, 1e-3, 1.5e-3, o);
   const double e0 = s.sum().energy();
   for (int k = 0; k < steps; ++k) {
     s.step();
@@ -396,7 +397,7 @@ TEST_CASE("axisymmetric: the axis ghosts' forces do no work that the energy equa
   // The semi-discrete energy balance sum_i M_i (de_i/dt + a_i . v_i) = 0 of the conservative form with the
   // pairwise energy forms. The axis ghosts' pair terms weight the image by its signed radius, so the two
   // one-sided pairs i-j' and j-i' are not mirrors of each other: with the pair-split work their forces
-  // did 1-5% more work than the energy equation booked (this scene, first 60 steps), which is why their
+  // did 0.9-5% more work than the energy equation booked (this scene, first 60 steps, before the change), which is why their
   // work is now the particle's own (solver pair_sum).
   for (auto ef : {energy_form::symmetric, energy_form::own_stress}) {
     double worst = 0;

@@ -893,7 +893,7 @@ class solver {
   // y = y_n + dt * f(y): positions, velocities, densities, energies; the
   // velocity cap acts in both stages, its energy is counted in the final one.
   void advance(real dt, bool final_stage) {
-    const bool correct_energy = final_stage && opt_.energy_correction && opt_.energy != energy_form::per_particle;
+    const bool correct_energy = final_stage && opt_.energy_correction && pairwise_energy();
     for_each_body([&](auto& bd, std::size_t k) {
       const std::size_t n = bd.size();
       const auto& fz = frozen_[k];
@@ -1509,6 +1509,9 @@ class solver {
 
   // True when the pair loops book each side's own stress work (energy_form::own_stress).
   HVI_ALWAYS_INLINE bool own_energy() const noexcept { return opt_.energy == energy_form::own_stress; }
+  // True for the energy forms whose pair sums book the forces' work (symmetric, own_stress), the ones
+  // that conserve total energy and that the ghost-work and time-centring corrections apply to.
+  HVI_ALWAYS_INLINE bool pairwise_energy() const noexcept { return opt_.energy != energy_form::per_particle; }
 
   // Shared quantities of one pair p, q within the support: viscosity Pi and
   // mu (Monaghan 1992, file comment), from v . x, the squared distance and h_pq.
@@ -1626,7 +1629,7 @@ class solver {
       // (Lassig DM2 2052 m/s, h = 0.5 mm, first 0.1 us): sum M (de + a . v) was 2% of the energy
       // exchanged per step, all of it from the ghost pairs (1.5e-2 J per step; 1e-18 J after).
       // Planar mirror ghosts pair up exactly and keep the split form.
-      if (weighted && opt_.energy != energy_form::per_particle) acc.de = acc_out.de - 2.0 * (acc.a - acc_out.a).dot(vi);
+      if (weighted && pairwise_energy()) acc.de = acc_out.de - 2.0 * (acc.a - acc_out.a).dot(vi);
     }
     acc_out = acc;
   }
