@@ -9,13 +9,16 @@
 #   RUNS=2 bench/pysph_compare.sh     # alternate PySPH, hvi twice
 #
 # hvi runs the example's artificial stress (eps 0.3, n 4) with its symmetric
-# pair loop (the default of pysph_impact); each run also times hvi's gather
-# pair loop, and a copy of the example without its artificial stress (the
+# pair loop (the default of pysph_impact) and the integrator INTEGRATOR
+# (leapfrog: one right-hand-side evaluation per step; PySPH's EPEC makes
+# two); each run also times hvi's other integrator (the midpoint rule, two
+# evaluations per step like EPEC), hvi's gather pair loop, and a copy of the example without its artificial stress (the
 # two MonaghanArtificialStress equations removed and wdeltap = -1, which
 # switches the term off in MomentumEquationWithStress) against hvi with
 # --artificial-stress 0; NO_ART_STRESS=0 skips that pair.
 #
-# Environment: THREADS (2), RUNS (1), NO_ART_STRESS (1), BUILD
+# Environment: THREADS (2), RUNS (1), NO_ART_STRESS (1), INTEGRATOR
+# (leapfrog or midpoint), BUILD
 # (<repo>/build-pysph), PYTHON (/usr/bin/python3, which must import pysph:
 # apt-get install python3-pysph).
 # A manual benchmark, not part of CI (a PySPH run takes about a minute, its
@@ -28,6 +31,7 @@ BUILD=${BUILD:-$ROOT/build-pysph}
 THREADS=${THREADS:-2}
 RUNS=${RUNS:-1}
 NO_ART_STRESS=${NO_ART_STRESS:-1}
+INTEGRATOR=${INTEGRATOR:-leapfrog}
 PYTHON=${PYTHON:-/usr/bin/python3}
 TF=2e-7      # PySPH --tf: 200 steps of its fixed dt = 1 ns
 STEPS=200
@@ -111,13 +115,14 @@ EOF
 {
   echo "machine: $NPROC CPUs, $(lscpu | sed -n 's/^Model name: *//p' | head -1); load: $(uptime | sed 's/.*load average: //')"
   echo "date: $(date -u +%Y-%m-%dT%H:%MZ); hvi commit: $(git -C "$ROOT" rev-parse --short HEAD)$(git -C "$ROOT" diff --quiet HEAD -- include examples || echo ' (+ local changes)')"
-  echo "PySPH $PYSPH_VERSION ($IMPACT), OMP_NUM_THREADS=$OMP_NUM_THREADS OMP_WAIT_POLICY=$OMP_WAIT_POLICY"
+  echo "PySPH $PYSPH_VERSION ($IMPACT), OMP_NUM_THREADS=$OMP_NUM_THREADS OMP_WAIT_POLICY=$OMP_WAIT_POLICY; hvi integrator: $INTEGRATOR"
 } | tee "$WORK/header"
 
 best_p=""; best_h=""
 for k in $(seq 1 "$RUNS"); do
   read -r p_s p_steps p_evals p_n < <(run_pysph "$k" "$IMPACT")
-  h_json=$("$HVI" --steps "$STEPS" --threads "$THREADS" --json)  # symmetric pair loop, artificial stress 0.3
+  # symmetric pair loop, artificial stress 0.3, integrator $INTEGRATOR
+  h_json=$("$HVI" --steps "$STEPS" --threads "$THREADS" --integrator "$INTEGRATOR" --json)
   read -r h_s h_steps h_evals h_n h_rebuilds < <("$PYTHON" -c '
 import json, sys
 j = json.loads(sys.argv[1])
@@ -138,8 +143,20 @@ print(f"run {k}: hvi   {h_s:.3f} s ({h_steps:.0f} steps, {h_evals:.0f} evaluatio
 print(f"run {k}: hvi faster per particle-step: {p_s / h_s:.2f}x; "
       f"per right-hand-side evaluation: {(p_s / p_evals) / (h_s / h_evals):.2f}x")
 EOF
+  # hvi's other integrator (the midpoint rule: two evaluations per step, as PySPH's EPEC).
+  if [ "$INTEGRATOR" = leapfrog ]; then OTHER=midpoint; else OTHER=leapfrog; fi
+  m_json=$("$HVI" --steps "$STEPS" --threads "$THREADS" --integrator "$OTHER" --json)
+  "$PYTHON" -c '
+import json, sys
+k, other = sys.argv[1], sys.argv[2]
+p, pe, h = map(float, sys.argv[3:6])
+j = json.loads(sys.argv[6])
+m, me = j["step_wall_s"], j["rhs_evaluations"]
+print(f"run {k}: hvi {other} integrator {m:.3f} s ({me:.0f} evaluations, {m / h:.2f}x the {sys.argv[7]} run): "
+      f"hvi faster per particle-step {p / m:.2f}x, per right-hand-side evaluation {(p / pe) / (m / me):.2f}x")' \
+    "$k" "$OTHER" "$p_s" "$p_evals" "$h_s" "$m_json" "$INTEGRATOR"
   # hvi's other pair loop (gather: each pair from both sides), same scene.
-  g_s=$("$HVI" --steps "$STEPS" --threads "$THREADS" --pair-loop gather --json | "$PYTHON" -c 'import json, sys; print(json.load(sys.stdin)["step_wall_s"])')
+  g_s=$("$HVI" --steps "$STEPS" --threads "$THREADS" --integrator "$INTEGRATOR" --pair-loop gather --json | "$PYTHON" -c 'import json, sys; print(json.load(sys.stdin)["step_wall_s"])')
   "$PYTHON" -c '
 import sys
 k = sys.argv[1]
@@ -148,7 +165,7 @@ print(f"run {k}: hvi gather pair loop {g:.3f} s ({g / h:.2f}x the symmetric loop
     "$k" "$p_s" "$g_s" "$h_s"
   if [ "$NO_ART_STRESS" != 0 ]; then
     read -r q_s q_steps q_evals q_n < <(run_pysph "${k}_nas" "$WORK/impact_no_art_stress.py")
-    n_s=$("$HVI" --steps "$STEPS" --threads "$THREADS" --artificial-stress 0 --json | "$PYTHON" -c 'import json, sys; print(json.load(sys.stdin)["step_wall_s"])')
+    n_s=$("$HVI" --steps "$STEPS" --threads "$THREADS" --integrator "$INTEGRATOR" --artificial-stress 0 --json | "$PYTHON" -c 'import json, sys; print(json.load(sys.stdin)["step_wall_s"])')
     "$PYTHON" -c '
 import sys
 k = sys.argv[1]

@@ -138,6 +138,7 @@ struct options {
   bool energy_correction = true;  ///< hvi::sph_options::energy_correction
   std::string axisymmetric_form = "conservative", energy_form = "symmetric";
   std::string pair_loop = "gather";
+  std::string integrator = "midpoint";  ///< hvi::sph_options::integrator
   std::vector<std::string> sets;
   // Run control and output (from the command line, also on restart).
   std::string csv;
@@ -153,6 +154,7 @@ struct options {
       << " max_velocity_factor=" << max_velocity_factor << " dt_min_s=" << dt_min_s << " freeze=" << (freeze ? 1 : 0)
       << " axisymmetric_form=" << axisymmetric_form << " energy_form=" << energy_form << " pair_loop=" << pair_loop
       << " impactor_strength_scale=" << impactor_strength_scale << " energy_correction=" << (energy_correction ? 1 : 0);
+    if (integrator != "midpoint") s << " integrator=" << integrator;  // files of the midpoint rule keep their first line
     for (const auto& kv : sets) s << " set=" << kv;
     s << "\n";
     return s.str();
@@ -176,6 +178,7 @@ struct options {
                                        else if (k == "axisymmetric_form") axisymmetric_form = v;
                                        else if (k == "energy_form") energy_form = v;
                                        else if (k == "pair_loop") pair_loop = v;
+                                       else if (k == "integrator") integrator = v;
                                        else if (k == "impactor_strength_scale") impactor_strength_scale = std::stod(v);
                                        else if (k == "set") sets.push_back(v);
                                        else return false;
@@ -274,6 +277,7 @@ int run(const Target& target_mat, const options& o, const hvi::io::json_object& 
   so.energy = hvi_examples::energy_form_of(o.energy_form);
   so.energy_correction = o.energy_correction;
   so.pairs = hvi_examples::pair_loop_of(o.pair_loop);
+  so.integrator = o.integrator == "leapfrog" ? time_integrator::leapfrog : time_integrator::midpoint;
   solver<policies<geometry::axisymmetric, kernel::cubic_bspline, boundary::fixed_velocity>, I, Target> s(
       so, std::move(imp), std::move(tgt), bc);
   const double t_end = o.end_time_us * 1e-6, t_min = 2.0 * T / o.velocity;
@@ -344,6 +348,7 @@ int run(const Target& target_mat, const options& o, const hvi::io::json_object& 
   j.set("model", o.model).set("axisymmetric_form", o.axisymmetric_form).set("energy_form", o.energy_form);
   j.set("energy_correction", o.energy_correction);
   j.set("pair_loop", o.pair_loop);
+  j.set("integrator", o.integrator);
   j.set("velocity_mps", o.velocity).set("thickness_mm", o.thickness_mm);
   j.set("settings", settings).set("impactor_strength_scale", o.impactor_strength_scale);
   j.set("radius_mm", o.radius_mm).set("h_mm", o.h_mm).set("time_us", s.time() * 1e6).set("stationary", stationary);
@@ -401,6 +406,10 @@ int main(int argc, char** argv) {
                  "gather (default: results independent of the thread count) or symmetric (each pair once, faster; "
                  "hvi::pair_loop)")
       ->capture_default_str();
+  app.add_option("--integrator", o.integrator,
+                 "midpoint (default: two rate evaluations per step) or leapfrog (one per step at the same CFL "
+                 "step; hvi::time_integrator)")
+      ->capture_default_str();
   app.add_option("--impactor-strength-scale", o.impactor_strength_scale,
                  "factor on the Al 1100-O impactor's yield (Y0, Ymax, Y_p; sensitivity to its unverified "
                  "Steinberg-Guinan hardening constants), 0.1-10")
@@ -423,6 +432,7 @@ int main(int argc, char** argv) {
     hvi_examples::require_one_of("axisymmetric-form", o.axisymmetric_form, {"area-mass", "conservative"});
     hvi_examples::energy_form_of(o.energy_form);  // checks the name
     hvi_examples::require_one_of("pair-loop", o.pair_loop, {"gather", "symmetric"});
+    hvi_examples::require_one_of("integrator", o.integrator, {"midpoint", "leapfrog"});
     if (o.h_mm == 0.0) o.h_mm = o.model == "DM2" ? 0.15 : 0.10;
     hvi::require_in("", "h", o.h_mm, 0.02, 1.0);
     return hvi::cards::with_composite_spec(

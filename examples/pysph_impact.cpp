@@ -24,6 +24,12 @@
 // eps = 0.3, n = 4, W(r)/W(dx) (--artificial-stress, 0 switches it off).
 // --pair-loop: symmetric (default, each pair evaluated once) or gather
 // (sph_options::pairs; bench/pysph_compare.sh times both).
+// --integrator: midpoint (default, two evaluations per step as PySPH's
+// EPEC) or leapfrog (hvi::time_integrator::leapfrog, one evaluation per step
+// at the same dt; its accuracy against the midpoint rule on this scene is in
+// bench/PYSPH.md). --dt (default the example's 1 ns) and --final-positions
+// serve that accuracy study; the JSON's projectile_vx_mps and
+// plate_max_plastic_strain are its scalar measures.
 //
 // Materials (--materials):
 //  - von-mises (default): elastic–perfectly plastic von Mises as the
@@ -84,9 +90,12 @@ struct options {
   std::string materials = "von-mises";
   std::string pair_loop = "symmetric";
   double artificial_stress = 0.3;
+  std::string integrator = "midpoint";
+  double dt_s = 1e-9;
   // Run control and output (from the command line, also on restart).
   int threads = 0;
   std::string positions;
+  std::string final_positions;
   hvi_examples::checkpoint_options ck;
   bool json = false;
 
@@ -95,7 +104,7 @@ struct options {
     std::ostringstream s;
     s.precision(17);
     s << "hvi-pysph-impact-checkpoint steps=" << steps << " materials=" << materials << " pair_loop=" << pair_loop
-      << " artificial_stress=" << artificial_stress << "\n";
+      << " artificial_stress=" << artificial_stress << " integrator=" << integrator << " dt=" << dt_s << "\n";
     return s.str();
   }
   /// Reads the scene part back from the first line of the restart file.
@@ -106,6 +115,8 @@ struct options {
                                        else if (k == "materials" && (v == "von-mises" || v == "cards")) materials = v;
                                        else if (k == "pair_loop" && (v == "gather" || v == "symmetric")) pair_loop = v;
                                        else if (k == "artificial_stress") artificial_stress = std::stod(v);
+                                       else if (k == "integrator" && (v == "midpoint" || v == "leapfrog")) integrator = v;
+                                       else if (k == "dt") dt_s = std::stod(v);
                                        else return false;
                                        return true;
                                      });
@@ -118,7 +129,7 @@ constexpr double hdx = 1.3;
 constexpr double h = hdx * dx;   // m
 constexpr double r = 0.005;      // disc radius [m]
 constexpr double v_s = 3100.0;   // impact speed [m/s]
-constexpr double dt = 1e-9;      // s
+constexpr double dt_example = 1e-9;  // s (--dt; other values for accuracy studies only)
 
 // numpy.arange(start, stop, step) for doubles: length ceil((stop - start)/step);
 // a[0] = start, a[1] = start + step, then numpy's DOUBLE_fill:
@@ -207,7 +218,8 @@ int run(const options& o, const MS& steel, const MA& aluminium) {
   so.beta = 1.5;    // avisc_beta
   so.av_eps = 0.01; // avisc_eta^2 (PySPH: EPS = 0.01 h_ij^2)
   so.xsph = 0.5;    // xsph_eps
-  so.dt_fixed = dt;
+  so.dt_fixed = o.dt_s;
+  so.integrator = o.integrator == "leapfrog" ? time_integrator::leapfrog : time_integrator::midpoint;
   so.pairs = o.pair_loop == "symmetric" ? pair_loop::symmetric : pair_loop::gather;
   // The example's MonaghanArtificialStress (eps = 0.3) and the n = 4,
   // wdeltap = W(dx, h) of its MomentumEquationWithStress: dp = dx = h/1.3.
@@ -245,6 +257,32 @@ int run(const options& o, const MS& steel, const MA& aluminium) {
   ck.at_end(s.steps());
 
   const double e1 = s.sum().energy();
+  // Measures for the integrators' accuracy study (bench/PYSPH.md): the
+  // projectile's mass-weighted mean x-velocity, the plate's largest plastic
+  // strain, and the final positions on request.
+  const auto& bp = s.template get<0>();
+  const auto& bd = s.template get<1>();
+  double px = 0, md = 0, eps_max = 0;
+  for (std::size_t i = 0; i < bd.size(); ++i) {
+    px += bd.m[i] * bd.v[i][0];
+    md += bd.m[i];
+  }
+  for (double ep : bp.eps_p) eps_max = std::max(eps_max, ep);
+  if (!o.final_positions.empty()) {
+    std::ofstream f(o.final_positions);
+    if (!f) throw parameter_error("final-positions", "parameter final-positions = '" + o.final_positions + "' cannot be written");
+    f << "body,x,y,vx,vy\n";
+    char line[160];
+    auto put = [&](const char* name, const auto& b) {
+      for (std::size_t i = 0; i < b.size(); ++i) {
+        std::snprintf(line, sizeof line, "%s,%.17g,%.17g,%.17g,%.17g\n", name, b.x[i][0], b.x[i][1], b.v[i][0], b.v[i][1]);
+        f << line;
+      }
+    };
+    put("plate", bp);
+    put("projectile", bd);
+    if (!f) throw run_error("writing " + o.final_positions + " failed");
+  }
 #ifdef _OPENMP
   const int threads = omp_get_max_threads();
 #else
@@ -263,16 +301,19 @@ int run(const options& o, const MS& steel, const MA& aluminium) {
       .set("rhs_evaluations", s.rhs_evaluations())
       .set("neighbour_rebuilds", s.neighbour_rebuilds())
       .set("threads", threads)
-      .set("dt_s", dt)
+      .set("integrator", o.integrator)
+      .set("dt_s", o.dt_s)
       .set("t_end_s", s.time())
       .set("cfl_exceeded_steps", cfl_before + s.cfl_exceeded())
       .set("energy_rel_change", (e1 - e0) / e0)
+      .set("projectile_vx_mps", px / md)
+      .set("plate_max_plastic_strain", eps_max)
       .set("particle_steps_per_s", wall > 0.0 ? particle_steps / wall : 0.0);
   if (o.json) {
     std::cout << j.str() << "\n";
   } else {
     std::cout << "pysph_impact: " << n << " particles (plate " << xp.size() << ", projectile " << xd.size() << "), "
-              << s.steps() << " steps of " << dt << " s, " << s.rhs_evaluations() << " rhs evaluations, "
+              << s.steps() << " steps of " << o.dt_s << " s (" << o.integrator << "), " << s.rhs_evaluations() << " rhs evaluations, "
               << s.neighbour_rebuilds() << " neighbour rebuilds, " << threads << " threads: " << wall
               << " s stepping, " << (wall > 0.0 ? particle_steps / wall : 0.0) << " particle-steps/s\n";
   }
@@ -285,7 +326,7 @@ int main(int argc, char** argv) {
   options o;
   CLI::App app{"PySPH's solid_mech/impact.py scene (steel disc on aluminium plate, 3.1 km/s) in hvi, for timing",
                "pysph_impact"};
-  app.add_option("--steps", o.steps, "number of steps of dt = 1 ns")
+  app.add_option("--steps", o.steps, "number of steps of --dt")
       ->capture_default_str()
       ->check(CLI::Range(0L, 1000000000L));
   app.add_option("--threads", o.threads, "OpenMP threads (0: OMP_NUM_THREADS or the OpenMP default)")
@@ -302,6 +343,15 @@ int main(int argc, char** argv) {
                  "Monaghan artificial stress epsilon (the example's 0.3, n = 4, dp = dx; 0: off)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--integrator", o.integrator,
+                 "midpoint (two rate evaluations per step, like PySPH's EPEC) or leapfrog (one; hvi::time_integrator)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"midpoint", "leapfrog"}));
+  app.add_option("--dt", o.dt_s, "fixed time step [s] (the example's 1e-9; smaller for accuracy references)")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-12, 1e-8));
+  app.add_option("--final-positions", o.final_positions,
+                 "write the final positions and velocities (CSV, 17 digits) to this file");
   app.add_option("--positions", o.positions, "write the initial particle positions (CSV, 17 digits) to this file");
   o.ck.add_to(app);
   app.add_flag("--json", o.json, "print one JSON object on stdout");

@@ -205,7 +205,21 @@ if cmp -s "$tmp/SA" "$tmp/SA2" && cmp -s "$tmp/SA" "$tmp/SB" && ! cmp -s "$tmp/S
 else
   echo "FAIL: pysph_impact --pair-loop symmetric is not reproducible on two threads, or its restart differs: $ja / $jb"; fail=$((fail + 1))
 fi
+# time_integrator::leapfrog: the restart file carries the rates the next
+# step starts from, so a restart continues bit for bit (the integrator is
+# part of the scene line), and the run differs from the midpoint rule's.
+ja=$("$bin/pysph_impact" --integrator leapfrog --end-step 20 --final-state "$tmp/LA" --json 2>/dev/null)
+"$bin/pysph_impact" --integrator leapfrog --end-step 10 --checkpoint-every 10 --checkpoint-dir "$tmp/LD" >/dev/null 2>&1
+jb=$("$bin/pysph_impact" --restart "$tmp/LD/checkpoint_00000010.bin" --end-step 20 --final-state "$tmp/LB" --json 2>/dev/null)
+if cmp -s "$tmp/LA" "$tmp/LB" && ! cmp -s "$tmp/LA" "$tmp/SA" && same_report "$ja" "$jb" &&
+   printf '%s' "$jb" | grep -q '"integrator":"leapfrog"' && printf '%s' "$ja" | grep -q '"rhs_evaluations":21'; then
+  pass=$((pass + 1))
+else
+  echo "FAIL: pysph_impact --integrator leapfrog restart differs from the uninterrupted run: $ja / $jb"; fail=$((fail + 1))
+fi
 expect_exit 1 "pair-loop" "$bin/pysph_impact" --pair-loop both
+expect_exit 1 "integrator" "$bin/pysph_impact" --integrator euler
+expect_exit 1 "integrator" "$bin/lassig" --model DM2 --velocity 3100 --integrator euler
 expect_exit 1 "parameter restart" "$bin/flyer_plate" --restart "$tmp/IA"
 expect_exit 1 "parameter restart" "$bin/ifpi" --restart "$tmp/FA"
 expect_exit 1 "parameter restart" "$bin/pysph_impact" --restart "$tmp/IA"

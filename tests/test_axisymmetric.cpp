@@ -202,11 +202,15 @@ TEST_CASE("axisymmetric: two rings moving to the axis -- energy created by area_
 TEST_CASE("checkpoint: a restarted run reproduces the uninterrupted one bit for bit", "[checkpoint][axisymmetric]") {
   using M = cards::metal_sg;
   const double dx = 0.4e-3;
+  // Both integrators: the leapfrog's file carries the rates its next step starts from.
+  const auto ti = GENERATE(time_integrator::midpoint, time_integrator::leapfrog);
   auto build = [&] {
     body<2, M> p("projectile", cards::al2024_t4()), t("plate", cards::al6061_t6());
     scene::fill_sphere<geometry::axisymmetric>(p, vec<2>(-2e-3 - 0.5 * dx, 0), 2e-3, dx, vec<2>(6000.0, 0), dx);
     scene::fill_plate<geometry::axisymmetric>(t, 0.0, 0.8e-3, 8e-3, dx, dx);
-    return solver<policies<geometry::axisymmetric>, M, M>({}, std::move(p), std::move(t));
+    sph_options o;
+    o.integrator = ti;
+    return solver<policies<geometry::axisymmetric>, M, M>(o, std::move(p), std::move(t));
   };
   auto state = [](const auto& s) {
     std::ostringstream os;
@@ -234,14 +238,15 @@ TEST_CASE("checkpoint: a restarted run reproduces the uninterrupted one bit for 
   }());
   std::istringstream is2(at60);
   CHECK_THROWS_AS(other.load(is2), std::runtime_error);
-  // A file of the previous format (hvi2: no residual shear in the material
-  // points) is refused by name, not read out of step.
-  std::string old = at60;
-  const std::uint32_t hvi2 = 0x68766932u;
-  std::memcpy(old.data(), &hvi2, sizeof hvi2);
-  auto c = build();
-  std::istringstream is3(old);
-  CHECK_THROWS_WITH(c.load(is3), Catch::Matchers::Contains("hvi2"));
+  // Files of the previous formats (hvi2: no residual shear in the material
+  // points; hvi3: no leapfrog rates) are refused by name, not read out of step.
+  for (auto [magic, name] : {std::pair{0x68766932u, "hvi2"}, std::pair{0x68766933u, "hvi3"}}) {
+    std::string old = at60;
+    std::memcpy(old.data(), &magic, sizeof magic);
+    auto c = build();
+    std::istringstream is3(old);
+    CHECK_THROWS_WITH(c.load(is3), Catch::Matchers::Contains(name));
+  }
 }
 
 TEST_CASE("checkpoint: material-point bodies (DM2) and frozen particles are restored bit for bit",
@@ -249,12 +254,14 @@ TEST_CASE("checkpoint: material-point bodies (DM2) and frozen particles are rest
   using M = cards::metal_sg;
   using T = std::remove_cvref_t<decltype(cards::dm2())>;
   const double dx = 0.4e-3;
+  const auto ti = GENERATE(time_integrator::midpoint, time_integrator::leapfrog);
   auto build = [&](real dt_min) {
     body<2, M> p("projectile", cards::al1100_o());
     body<2, T> t("target", cards::dm2());
     scene::fill_sphere<geometry::axisymmetric>(p, vec<2>(-1.5e-3 - 0.5 * dx, 0), 1.5e-3, dx, vec<2>(6000.0, 0), dx);
     scene::fill_plate<geometry::axisymmetric>(t, 0.0, 2.0e-3, 6e-3, dx, dx);
     sph_options o;
+    o.integrator = ti;
     o.dt_min = dt_min;
     o.freeze_below_dt_min = true;
     return solver<policies<geometry::axisymmetric>, M, T>(o, std::move(p), std::move(t));
@@ -388,11 +395,13 @@ TEST_CASE("axisymmetric: a composite ring on the axis ahead of a sphere is compr
 namespace {
 // A 1 mm sphere onto 1 mm of DM2 (axis_impact, conservative form), stepped `steps` times with `check` after each.
 template <class Check>
-void small_axis_impact(energy_form ef, bool correction, int steps, Check&& check) {
+void small_axis_impact(energy_form ef, bool correction, int steps, Check&& check,
+                       time_integrator ti = time_integrator::midpoint) {
   sph_options o;
   o.axisymmetric = axisymmetric_form::conservative;
   o.energy = ef;
   o.energy_correction = correction;
+  o.integrator = ti;
   auto s = axis_impact(0.5e-3, 1e-3, 1.5e-3, o);
   const double e0 = s.sum().energy();
   for (int k = 0; k < steps; ++k) {
@@ -431,14 +440,19 @@ TEST_CASE("time integration: the energy correction makes an impact conserve tota
   // The explicit midpoint step books the work with the stage velocity v_1/2 while the kinetic energy
   // changes with (v_n + v_n+1)/2; sph_options::energy_correction books the difference on each particle's
   // own internal energy. 200 steps (0.3 us) of the axis impact above.
-  auto drift = [](bool correction) {
-    double worst = 0;
-    small_axis_impact(energy_form::symmetric, correction, 200,
-                      [&](auto& s, double e0) { worst = std::max(worst, std::abs(s.sum().energy() - e0) / e0); });
-    return worst;
-  };
-  const double with = drift(true), without = drift(false);
-  INFO("largest |E - E0| / E0 over 200 steps: with the correction " << with << ", without " << without);
-  CHECK(with < 1e-12);
-  CHECK(without > 1e3 * with);  // the correction is what keeps it
+  // The leapfrog (time_integrator::leapfrog) books its two evaluations' work the same way.
+  for (auto ti : {time_integrator::midpoint, time_integrator::leapfrog}) {
+    auto drift = [ti](bool correction) {
+      double worst = 0;
+      small_axis_impact(
+          energy_form::symmetric, correction, 200,
+          [&](auto& s, double e0) { worst = std::max(worst, std::abs(s.sum().energy() - e0) / e0); }, ti);
+      return worst;
+    };
+    const double with = drift(true), without = drift(false);
+    INFO((ti == time_integrator::leapfrog ? "leapfrog" : "midpoint")
+         << ": largest |E - E0| / E0 over 200 steps: with the correction " << with << ", without " << without);
+    CHECK(with < 1e-12);
+    CHECK(without > 1e3 * with);  // the correction is what keeps it
+  }
 }

@@ -322,12 +322,19 @@ namespace {
 // Runs `steps` steps; returns the largest |E(t) - E0| / E0 seen and, at the
 // end, the total power of the spatial scheme sum_i m_i (v_i . a_i + de_i/dt)
 // relative to sum_i m_i |v_i . a_i| (zero to round-off for the symmetric form).
-std::array<double, 2> vibrating_block(energy_form form, double eps, int steps) {
+// The block: 24 x 24 particles of C45 at dx = 0.5 mm, elastic, with the
+// shear mode v_y = 20 m/s sin(pi x / L).
+body<2, elastic> shear_block() {
   const int n = 24;
   const double dx = 0.5e-3, L = n * dx;
   body<2, elastic> b("block", cards::c45());
   scene::fill_box(b, vec<2>(0, 0), vec<2>(L, L), dx, vec<2>(0, 0), dx);
   for (std::size_t i = 0; i < b.size(); ++i) b.v[i] = vec<2>(0.0, 20.0 * std::sin(std::numbers::pi * b.x[i][0] / L));
+  return b;
+}
+
+std::array<double, 2> vibrating_block(energy_form form, double eps, int steps) {
+  auto b = shear_block();
   sph_options o;
   o.energy = form;
   o.artificial_stress = eps;
@@ -567,6 +574,92 @@ void compare_pair_loops(sph_options o, Bodies make) {
   CHECK(worst < 1e-12);  // measured 2e-16 .. 4e-15: rounding only
 }
 }  // namespace
+
+namespace {
+// The vibrating block's shear mode (24 x 24 C45, elastic, 20 m/s) without
+// artificial viscosity (alpha = beta = 0: a smooth right-hand side, so that
+// the integrator's own order shows), at the fixed step dt up to t = 1.2 us.
+// Returns the final velocities.
+std::vector<vec<2>> smooth_block(time_integrator ti, double dt) {
+  auto b = shear_block();
+  sph_options o;
+  o.alpha = 0.0;
+  o.beta = 0.0;
+  o.dt_fixed = dt;
+  o.integrator = ti;
+  solver<policies<geometry::planar_2d>, elastic> s(o, std::move(b));
+  const long steps = std::lround(1.2e-6 / dt);
+  for (long k = 0; k < steps; ++k) s.step();
+  REQUIRE(s.cfl_exceeded() == 0);
+  return s.get<0>().v;
+}
+double rms_difference(const std::vector<vec<2>>& a, const std::vector<vec<2>>& b) {
+  double sum = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) sum += (a[i] - b[i]).squaredNorm();
+  return std::sqrt(sum / static_cast<double>(a.size()));
+}
+}  // namespace
+
+TEST_CASE("time integration: leapfrog and midpoint rule are both second order, with errors of the same size",
+          "[solver][integrator]") {
+  // Velocities at t = 1.2 us against the midpoint rule at dt = 1.25 ns, for
+  // dt = 20, 10 and 5 ns (the CFL step of this block is about 25 ns).
+  const auto ref = smooth_block(time_integrator::midpoint, 1.25e-9);
+  for (auto ti : {time_integrator::midpoint, time_integrator::leapfrog}) {
+    const double e20 = rms_difference(smooth_block(ti, 20e-9), ref);
+    const double e10 = rms_difference(smooth_block(ti, 10e-9), ref);
+    const double e5 = rms_difference(smooth_block(ti, 5e-9), ref);
+    INFO((ti == time_integrator::leapfrog ? "leapfrog" : "midpoint") << ": rms velocity error " << e20 << ", " << e10 << ", "
+                                                                  << e5 << " m/s at dt 20, 10, 5 ns; ratios " << e20 / e10
+                                                                  << ", " << e10 / e5);
+    CHECK(e20 / e10 == Approx(4.0).margin(0.6));
+    CHECK(e10 / e5 == Approx(4.0).margin(0.6));
+    CHECK(e20 < 0.01 * 20.0);  // small against the 20 m/s amplitude
+  }
+  // Same order and comparable size: the leapfrog's error at dt is within a
+  // factor 3 of the midpoint rule's, either way (measured: 2.5x the
+  // midpoint's, 0.0053 against 0.0021 m/s at 10 ns; ratios 4.0-4.2 for both).
+  const double m10 = rms_difference(smooth_block(time_integrator::midpoint, 10e-9), ref);
+  const double l10 = rms_difference(smooth_block(time_integrator::leapfrog, 10e-9), ref);
+  INFO("rms velocity error at dt = 10 ns: midpoint " << m10 << ", leapfrog " << l10 << " m/s");
+  CHECK(l10 < 3.0 * m10);
+  CHECK(m10 < 3.0 * l10);
+}
+
+TEST_CASE("time integration: the leapfrog evaluates the rates once per step and conserves total energy to round-off",
+          "[solver][integrator][conservation]") {
+  auto build = [&](bool correction) {
+    auto b = shear_block();
+    sph_options o;
+    o.integrator = time_integrator::leapfrog;
+    o.energy_correction = correction;
+    o.artificial_stress = 0.3;
+    return solver<policies<geometry::planar_2d>, elastic>(o, std::move(b));
+  };
+  auto drift = [&](bool correction) {
+    auto s = build(correction);
+    const double e0 = s.sum().energy();
+    double worst = 0;
+    for (int k = 0; k < 300; ++k) {
+      s.step();
+      worst = std::max(worst, std::abs(s.sum().energy() - e0) / e0);
+    }
+    CHECK(s.rhs_evaluations() == 301);  // the first step's start, then one per step
+    return worst;
+  };
+  const double with = drift(true), without = drift(false);
+  INFO("largest |E - E0| / E0 over 300 leapfrog steps: with the energy correction " << with << ", without " << without);
+  CHECK(with < 1e-12);            // measured 2.6e-15
+  CHECK(without > 1e3 * with);    // measured 1.3e-5
+  // invalidate_rates(): the next step evaluates the rates anew (one more evaluation).
+  auto s = build(true);
+  s.step();
+  s.step();
+  CHECK(s.rhs_evaluations() == 3);
+  s.invalidate_rates();
+  s.step();
+  CHECK(s.rhs_evaluations() == 5);
+}
 
 TEST_CASE("the symmetric pair loop gives the gather loop's rates", "[solver][pairs]") {
   const double dx = 1e-4;

@@ -70,6 +70,12 @@ struct body {
 
   std::vector<vec<D>> x_n, v_n;  ///< start-of-step copies (integrator)
   std::vector<real> rho_n, e_n;  ///< start-of-step copies (integrator)
+  /// time_integrator::leapfrog only (empty otherwise): the velocity the
+  /// current rates were evaluated with, and start-of-step copies of the
+  /// rates and of that velocity.
+  std::vector<vec<D>> v_r, v_r_n, a_n, xsph_n;
+  std::vector<real> drho_n, de_n;  ///< leapfrog: start-of-step rates
+  std::vector<mat3> L_n;           ///< leapfrog: start-of-step velocity gradient (deviatoric materials)
 
   /// True when the material carries a deviatoric stress (strength model);
   /// the fields below are then sized to the particle count, else empty.

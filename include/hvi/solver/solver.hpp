@@ -70,7 +70,7 @@
 /// block), f_ij = W(r_ij, h_ij)/W(dp, h_ij) and n = 4
 /// (solver/artificial_stress.hpp). Its work enters the energy equation the
 /// way the viscous term's does, -1/2 sum_j m_j v_ij . f_ij^n R_ij grad_i W_ij,
-/// so total energy stays conserved. R_i is computed per particle in derive()
+/// so total energy stays conserved. R_i is computed per particle at the start of each rate evaluation
 /// and stored by the solver, mirrored onto symmetry ghosts like S. In the
 /// axisymmetric geometry it acts on the r-z block only (not the hoop stress).
 
@@ -241,6 +241,35 @@ enum class axisymmetric_form { conservative, area_mass };
 ///    (test "the symmetric pair loop gives the gather loop's rates").
 enum class pair_loop { gather, symmetric };
 
+/// Time integrator of solver::step (sph_options::integrator).
+///  - `midpoint` (default): the explicit midpoint rule, two right-hand-side
+///    evaluations per step (see the file comment).
+///  - `leapfrog`: the kick-drift-kick leapfrog in its velocity-Verlet form
+///    with one right-hand-side evaluation per step, as Phantom (Price et al.
+///    2018, PASA 35:e031, section 2.3.1) integrates velocity-dependent SPH
+///    forces: with the rates f_n of the step's start (evaluated at the end
+///    of the previous step),
+///      x* = x_n + dt (v_n + xsph_n) + dt^2/2 a_n,
+///      y* = y_n + dt f_n  for v, rho, e (and the stress, from S_n with L_n),
+///      f_n+1 = f(x*, y*)                 (the step's one evaluation),
+///      y_n+1 = y_n + dt/2 (f_n + f_n+1)  (the stress from S_n with (L_n + L_n+1)/2),
+///      x_n+1 = x* + dt/2 (xsph_n+1 - xsph_n)  (x* itself without XSPH).
+///    Second order: the state the rates see differs from y_n+1 by O(dt^2)
+///    (v* - v_n+1 = dt/2 (a_n - a_n+1)). The internal energy books the work with
+///    the time-centred velocity (v_n + v_n+1)/2, as the midpoint rule's
+///    sph_options::energy_correction does, so that a step conserves total
+///    energy to round-off: e_n+1 = e_n + dt/2 (de_n + de_n+1) - dt/2
+///    [a_n . (vbar - v_r,n) + a_n+1 . (vbar - v*)], with v_r,n the velocity
+///    the rates f_n were evaluated with. The rates of the end of a step are
+///    the next step's f_n: a caller that changes a body's state between
+///    steps calls solver::invalidate_rates(), and the next step evaluates
+///    them anew. Decision (2026-12-21): offered beside the midpoint rule, not
+///    instead of it; it halves the rate evaluations per step at the same dt
+///    (issue 6's PySPH scene, whose own integrator evaluates twice per
+///    step), and its accuracy is measured against the midpoint rule in the
+///    tests ("time integration: leapfrog ...") and in bench/PYSPH.md.
+enum class time_integrator { midpoint, leapfrog };
+
 /// Run-time options of the SPH loop, each with its default and meaning.
 struct sph_options {
   real alpha = 1.0;    ///< linear artificial-viscosity coefficient (Monaghan 1992)
@@ -325,6 +354,8 @@ struct sph_options {
   axisymmetric_form axisymmetric = axisymmetric_form::area_mass;
   /// How pairs are visited (see pair_loop): `gather` (default) or `symmetric`.
   pair_loop pairs = pair_loop::gather;
+  /// Time integrator (see time_integrator): `midpoint` (default) or `leapfrog`.
+  time_integrator integrator = time_integrator::midpoint;
   /// Monaghan's artificial stress against the tensile instability: its
   /// epsilon (0: off, the default; 0.3 is the value of Monaghan 2000 and
   /// Gray, Monaghan & Swift 2001). Applied to the pairs involving a body with
@@ -443,7 +474,8 @@ class solver {
   real time() const noexcept { return time_; }
   /// Steps taken.
   long steps() const noexcept { return steps_; }
-  /// Right-hand-side evaluations so far (two per step).
+  /// Right-hand-side evaluations so far (two per step with the midpoint
+  /// rule, one with the leapfrog plus one at its first step).
   long rhs_evaluations() const noexcept { return rhs_evals_; }
   /// Neighbour-list rebuilds so far.
   long neighbour_rebuilds() const noexcept { return static_cast<long>(nb_.rebuilds()); }
@@ -624,10 +656,10 @@ class solver {
   /// a solver of the same scene continues the run bit for bit.
   void save(std::ostream& os) const {
     namespace b = io::bin;
-    // "hvi3": hvi2 (hvi1 + frozen particles) + the material-stress residual
-    // shear per material point (2026-12-21), so that an older file is refused
-    // instead of read out of step.
-    b::put<std::uint32_t>(os, 0x68766933u);
+    // "hvi4": hvi3 (hvi2 + the material-stress residual shear per material
+    // point) + the leapfrog's stored rates (2026-12-21), so that an older file
+    // is refused instead of read out of step.
+    b::put<std::uint32_t>(os, 0x68766934u);
     b::put<std::uint32_t>(os, static_cast<std::uint32_t>(n_bodies));
     for_each_body([&](const auto& bd, std::size_t) {
       b::put_mats(os, bd.x);
@@ -675,6 +707,20 @@ class solver {
         b::put(os, g.planes);
       }
     }
+    // time_integrator::leapfrog: the rates of the step's start and the
+    // velocity they saw, so that a restart continues bit for bit.
+    const bool lf = opt_.integrator == time_integrator::leapfrog && lf_ready_;
+    b::put<std::uint8_t>(os, lf ? 1 : 0);
+    if (lf)
+      for_each_body([&](const auto& bd, std::size_t) {
+        b::put_mats(os, bd.a);
+        b::put_mats(os, bd.xsph);
+        b::put_vec(os, bd.drho);
+        b::put_vec(os, bd.de);
+        b::put_vec(os, bd.mu_max);
+        b::put_mats(os, bd.v_r);
+        if constexpr (std::remove_cvref_t<decltype(bd)>::has_deviatoric) b::put_mats(os, bd.L);
+      });
   }
 
   /// Restores a state written by `save` into this solver, which must hold
@@ -685,9 +731,10 @@ class solver {
     std::uint32_t magic = 0, nb = 0;
     b::get(is, magic);
     b::get(is, nb);
-    if (magic == 0x68766932u)
-      throw std::runtime_error("checkpoint: written by an hvi version before 2026-12-21 (format hvi2); this one reads hvi3 only");
-    if (magic != 0x68766933u || nb != n_bodies) throw std::runtime_error("checkpoint: not an hvi state of this scene");
+    if (magic == 0x68766932u || magic == 0x68766933u)
+      throw std::runtime_error(std::string("checkpoint: written by an hvi version before 2026-12-21 (format ") +
+                               (magic == 0x68766932u ? "hvi2" : "hvi3") + "); this one reads hvi4 only");
+    if (magic != 0x68766934u || nb != n_bodies) throw std::runtime_error("checkpoint: not an hvi state of this scene");
     for_each_body([&](auto& bd, std::size_t k) {
       const std::size_t n = bd.size();
       b::get_mats(is, bd.x);
@@ -753,17 +800,33 @@ class solver {
         b::get(is, g.planes);
       }
     }
+    std::uint8_t lf = 0;
+    b::get(is, lf);
+    if (lf)
+      for_each_body([&](auto& bd, std::size_t) {
+        b::get_mats(is, bd.a);
+        b::get_mats(is, bd.xsph);
+        b::get_vec(is, bd.drho);
+        b::get_vec(is, bd.de);
+        b::get_vec(is, bd.mu_max);
+        b::get_mats(is, bd.v_r);
+        if constexpr (std::remove_cvref_t<decltype(bd)>::has_deviatoric) b::get_mats(is, bd.L);
+      });
+    // A midpoint solver ignores stored rates (it evaluates its own); a
+    // leapfrog one given a file without them evaluates them at its first step.
+    lf_ready_ = lf != 0 && opt_.integrator == time_integrator::leapfrog;
     [&]<std::size_t... I>(std::index_sequence<I...>) { (resize_ghosts_of<I>(), ...); }
     (std::make_index_sequence<n_bodies>{});
     nb_.restore(std::move(vs));
     derive();
   }
 
-  /// Advances one step of the explicit midpoint integrator and returns dt.
-  /// Throws run_error when a field becomes NaN/Inf (naming particle, field,
-  /// material and step) or a density leaves the EOS's range.
+  /// Advances one step of the integrator (sph_options::integrator) and
+  /// returns dt. Throws run_error when a field becomes NaN/Inf (naming
+  /// particle, field, material and step) or a density leaves the EOS's range.
   real step() {
-    rates();
+    const bool lf = opt_.integrator == time_integrator::leapfrog;
+    if (!lf || !lf_ready_) evaluate_step_rates();
     dt_limit lim = limit();
     real dt = lim.dt;
     if (opt_.dt_fixed > 0.0) {
@@ -772,7 +835,7 @@ class solver {
     }
     while (opt_.freeze_below_dt_min && std::isfinite(dt) && dt > 0.0 && dt < opt_.dt_min) {
       freeze(lim.body, lim.particle);
-      rates();  // without the frozen particle's contributions to its neighbours' rates
+      evaluate_step_rates();  // without the frozen particle's contributions to its neighbours' rates
       lim = limit();
       dt = opt_.dt_fixed > 0.0 ? opt_.dt_fixed : lim.dt;
     }
@@ -792,15 +855,31 @@ class solver {
       if constexpr (std::remove_cvref_t<decltype(bd)>::has_deviatoric) {
         bd.S_n = bd.S;
         bd.eps_p_n = bd.eps_p;
+        if (lf) bd.L_n = bd.L;
       }
       if constexpr (std::remove_cvref_t<decltype(bd)>::is_point) bd.pt_n = bd.pt;
+      if (lf) {
+        bd.a_n = bd.a;
+        bd.xsph_n = bd.xsph;
+        bd.drho_n = bd.drho;
+        bd.de_n = bd.de;
+        bd.v_r_n = bd.v_r;
+      }
     });
     const real t0 = time_;
-    advance(0.5 * dt, false);
-    time_ = t0 + 0.5 * dt;
-    derive();
-    rates();
-    advance(dt, true);
+    if (lf) {
+      advance_leapfrog(dt, false);
+      time_ = t0 + dt;
+      derive();
+      evaluate_step_rates();
+      advance_leapfrog(dt, true);
+    } else {
+      advance(0.5 * dt, false);
+      time_ = t0 + 0.5 * dt;
+      derive();
+      rates();
+      advance(dt, true);
+    }
     time_ = t0 + dt;
     ++steps_;
     last_dt_ = dt;
@@ -808,8 +887,16 @@ class solver {
     return dt;
   }
 
+  /// time_integrator::leapfrog: forgets the stored rates of the last step's
+  /// end, so that the next step evaluates them at the current state. Call
+  /// it after changing a body's state (positions, velocities, densities,
+  /// energies, stresses) between steps. (The midpoint rule evaluates its
+  /// rates at every step's start and needs no call.)
+  void invalidate_rates() noexcept { lf_ready_ = false; }
+
   /// Evaluates all rates (a, drho, de, xsph, mu_max) of the current state.
   void rates() {
+    artificial_stresses();
     update_neighbours();
     if (opt_.pairs == pair_loop::symmetric) {
       rates_symmetric();
@@ -819,17 +906,20 @@ class solver {
     }
     for_each_body([&](auto& bd, std::size_t k) { bc_.apply(k, bd); });
     ++rhs_evals_;
+    if (opt_.integrator == time_integrator::leapfrog) {
+      // The leapfrog's next step starts from these rates and books their work
+      // against the velocity they saw (time_integrator).
+      for_each_body([&](auto& bd, std::size_t) { bd.v_r = bd.v; });
+      lf_ready_ = true;
+    }
   }
 
   /// Recomputes derived fields (h, p, c) from the primary state and checks
   /// every field for NaN/Inf.
   void derive() {
-    const bool art = opt_.artificial_stress > 0.0;
     for_each_body([&](auto& bd, std::size_t k) {
       const auto& rho_i0 = rho_init_[k];
       const std::size_t n = bd.size();
-      if constexpr (std::remove_cvref_t<decltype(bd)>::has_deviatoric)
-        if (art && art_R_[k].size() != n) art_R_[k].assign(n, mat<D>::Zero());
 #pragma omp parallel for schedule(static) if (n >= parallel_threshold)
       for (std::size_t i = 0; i < n; ++i) {
         if constexpr (hoop) {
@@ -882,85 +972,179 @@ class solver {
         if constexpr (hoop) bd.vol[i] = bd.mp[i] * inv_rho;
         else bd.vol[i] = bd.m[i] * inv_rho;
         if constexpr (B::has_deviatoric) bd.Sr2[i] = bd.S[i] * (inv_rho * inv_rho);
-        if constexpr (B::has_deviatoric) {
-          if (art) {
-            mat<D> sig = bd.S[i].template topLeftCorner<D, D>();
-            sig.diagonal().array() -= p;
-            art_R_[k][i] = artificial_stress_tensor<D>(sig, bd.rho[i], opt_.artificial_stress);
-          }
-        }
       }
       check_finite(bd);
     });
   }
 
  private:
+  // The artificial stress R_i of every particle with deviatoric stress
+  // (sph_options::artificial_stress > 0), from the derived pressure and the
+  // deviator: at the start of each rate evaluation, so once per evaluation
+  // whatever the integrator (derive() runs after every stage, and the
+  // leapfrog's corrector needs no R).
+  void artificial_stresses() {
+    if (!(opt_.artificial_stress > 0.0)) return;
+    for_each_body([&](auto& bd, std::size_t k) {
+      using B = std::remove_cvref_t<decltype(bd)>;
+      if constexpr (B::has_deviatoric) {
+        const std::size_t n = bd.size();
+        auto& R = art_R_[k];
+        if (R.size() != n) R.assign(n, mat<D>::Zero());
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
+        for (std::size_t i = 0; i < n; ++i) {
+          mat<D> sig = bd.S[i].template topLeftCorner<D, D>();
+          sig.diagonal().array() -= bd.p[i];
+          R[i] = artificial_stress_tensor<D>(sig, bd.rho[i], opt_.artificial_stress);
+        }
+      }
+    });
+  }
+
+  // The rates of the current state, for a step's start (the midpoint rule;
+  // the leapfrog's first step and after a freeze or invalidate_rates) or
+  // the leapfrog's one evaluation (rates() records, for the leapfrog, the
+  // velocity the rates saw and marks them current).
+  void evaluate_step_rates() { rates(); }
+
+  // The stress state of particle i after dt from its start-of-step state
+  // with the velocity gradient L (both integrators, both stages).
+  template <class Body>
+  void update_stress(Body& bd, std::size_t i, const mat3& L, real dt) const {
+    if constexpr (Body::is_point) {
+      // Material-point model: from the start-of-step state, with the SPH
+      // density and energy (which carry the viscous shock heating) as
+      // its starting point, the velocity gradient L and the initial
+      // particle spacing as the softening length.
+      auto st = bd.pt_n[i];
+      st.rho = bd.rho_n[i];
+      if (opt_.energy == energy_form::per_particle) {
+        // de holds only the viscous heating; the stress work is the point's own.
+        st.e = bd.e[i];
+        bd.mat.update(st, L, dt, bd.h0[i]);
+        bd.e[i] = st.e;
+      } else {
+        st.e = bd.e_n[i];
+        bd.mat.update(st, L, dt, bd.h0[i]);
+      }
+      bd.pt[i] = st;
+    } else if constexpr (Body::has_deviatoric) {
+      // Objective (Jaumann, Hughes-Winget rotation) update from the
+      // start-of-step stress with the velocity gradient L, then radial
+      // return to the yield surface (strength/deviatoric.hpp).
+      const auto r = strength::update_deviatoric(bd.S_n[i], L, dt, bd.G[i], bd.Y[i]);
+      bd.S[i] = r.S;
+      bd.eps_p[i] = bd.eps_p_n[i] + r.deps_p;
+    }
+  }
+
+  // The velocity cap on particle i (both integrators): its kinetic energy
+  // removed is counted when `count` (the step's final stage).
+  template <class Body>
+  void cap_velocity(Body& bd, std::size_t i, bool count) {
+    if (!(opt_.v_max < std::numeric_limits<real>::infinity())) return;
+    const real v2 = bd.v[i].squaredNorm();
+    if (v2 > opt_.v_max * opt_.v_max) {
+      bd.v[i] *= opt_.v_max / std::sqrt(v2);
+      if (count) {
+#pragma omp atomic
+        capped_ke_ += 0.5 * bd.m[i] * (v2 - opt_.v_max * opt_.v_max);
+#pragma omp atomic
+        ++capped_n_;
+      }
+    }
+  }
+
   // y = y_n + dt * f(y): positions, velocities, densities, energies; the
   // velocity cap acts in both stages, its energy is counted in the final one.
   void advance(real dt, bool final_stage) {
     const bool correct_energy = final_stage && opt_.energy_correction && pairwise_energy();
+    for_each_moving([&](auto& bd, std::size_t i) {
+      bd.x[i] = bd.x_n[i] + dt * (bd.v[i] + bd.xsph[i]);
+      // sph_options::energy_correction: a . ((v_n + v_n+1)/2 - v_1/2), with bd.v still the
+      // stage velocity the rates were evaluated with and v_n+1 before the velocity cap (the
+      // cap's energy is accounted on its own).
+      const real de_fix = correct_energy ? bd.a[i].dot(bd.v_n[i] + (0.5 * dt) * bd.a[i] - bd.v[i]) : 0.0;
+      bd.v[i] = bd.v_n[i] + dt * bd.a[i];
+      if constexpr (hoop) reflect_at_axis(bd, i);
+      cap_velocity(bd, i, final_stage);
+      bd.rho[i] = bd.rho_n[i] + dt * bd.drho[i];
+      bd.e[i] = bd.e_n[i] + dt * (bd.de[i] - de_fix);
+      if constexpr (std::remove_cvref_t<decltype(bd)>::has_deviatoric) update_stress(bd, i, bd.L[i], dt);
+    });
+  }
+
+  // Calls f(body, i) for every particle that is not frozen, in parallel over
+  // each body's particles; frozen ones are kept at rest at their position
+  // (massless, out of the dynamics; sph_options::freeze_below_dt_min).
+  template <class F>
+  void for_each_moving(F&& f) {
     for_each_body([&](auto& bd, std::size_t k) {
       const std::size_t n = bd.size();
       const auto& fz = frozen_[k];
 #pragma omp parallel for schedule(static) if (n >= parallel_threshold)
       for (std::size_t i = 0; i < n; ++i) {
-        if (!fz.empty() && fz[i]) {  // frozen: at rest, massless, out of the dynamics
+        if (!fz.empty() && fz[i]) {
           bd.x[i] = bd.x_n[i];
           bd.v[i].setZero();
           continue;
         }
-        bd.x[i] = bd.x_n[i] + dt * (bd.v[i] + bd.xsph[i]);
-        // sph_options::energy_correction: a . ((v_n + v_n+1)/2 - v_1/2), with bd.v still the
-        // stage velocity the rates were evaluated with and v_n+1 before the velocity cap (the
-        // cap's energy is accounted on its own).
-        const real de_fix = correct_energy ? bd.a[i].dot(bd.v_n[i] + (0.5 * dt) * bd.a[i] - bd.v[i]) : 0.0;
-        bd.v[i] = bd.v_n[i] + dt * bd.a[i];
-        if constexpr (hoop) {
-          // A particle that would cross the axis is reflected back: r >= 0.
-          if (bd.x[i][1] < 0.0) {
-            bd.x[i][1] = -bd.x[i][1];
-            if (bd.v[i][1] < 0.0) bd.v[i][1] = -bd.v[i][1];
-          }
-        }
-        if (opt_.v_max < std::numeric_limits<real>::infinity()) {
-          const real v2 = bd.v[i].squaredNorm();
-          if (v2 > opt_.v_max * opt_.v_max) {
-            bd.v[i] *= opt_.v_max / std::sqrt(v2);
-            if (final_stage) {
-#pragma omp atomic
-              capped_ke_ += 0.5 * bd.m[i] * (v2 - opt_.v_max * opt_.v_max);
-#pragma omp atomic
-              ++capped_n_;
-            }
-          }
-        }
-        bd.rho[i] = bd.rho_n[i] + dt * bd.drho[i];
-        bd.e[i] = bd.e_n[i] + dt * (bd.de[i] - de_fix);
-        if constexpr (std::remove_cvref_t<decltype(bd)>::is_point) {
-          // Material-point model: from the start-of-step state, with the SPH
-          // density and energy (which carry the viscous shock heating) as
-          // its starting point, this stage's velocity gradient and the
-          // initial particle spacing as the softening length.
-          auto st = bd.pt_n[i];
-          st.rho = bd.rho_n[i];
-          if (opt_.energy == energy_form::per_particle) {
-            // de holds only the viscous heating; the stress work is the point's own.
-            st.e = bd.e[i];
-            bd.mat.update(st, bd.L[i], dt, bd.h0[i]);
-            bd.e[i] = st.e;
-          } else {
-            st.e = bd.e_n[i];
-            bd.mat.update(st, bd.L[i], dt, bd.h0[i]);
-          }
-          bd.pt[i] = st;
-        } else if constexpr (std::remove_cvref_t<decltype(bd)>::has_deviatoric) {
-          // Objective (Jaumann, Hughes-Winget rotation) update from the
-          // start-of-step stress with this stage's velocity gradient, then
-          // radial return to the yield surface (strength/deviatoric.hpp).
-          const auto r = strength::update_deviatoric(bd.S_n[i], bd.L[i], dt, bd.G[i], bd.Y[i]);
-          bd.S[i] = r.S;
-          bd.eps_p[i] = bd.eps_p_n[i] + r.deps_p;
-        }
+        f(bd, i);
+      }
+    });
+  }
+
+  // A particle that would cross the axis is reflected back: r >= 0.
+  template <class Body>
+  static void reflect_at_axis(Body& bd, std::size_t i) noexcept {
+    if (bd.x[i][1] < 0.0) {
+      bd.x[i][1] = -bd.x[i][1];
+      if (bd.v[i][1] < 0.0) bd.v[i][1] = -bd.v[i][1];
+    }
+  }
+
+  // time_integrator::leapfrog (see there): the predictor (corrector =
+  // false) moves the positions to x* and takes v, rho, e and the stress
+  // to y_n + dt f_n; the corrector, after the evaluation at that state,
+  // takes them to y_n + dt/2 (f_n + f_n+1) and the positions to x_n+1
+  // (x* but for XSPH's trapezoidal part). The
+  // velocity cap acts in both, its energy counted in the corrector.
+  void advance_leapfrog(real dt, bool corrector) {
+    const bool correct_energy = corrector && opt_.energy_correction && pairwise_energy();
+    const real half = 0.5 * dt;
+    for_each_moving([&](auto& bd, std::size_t i) {
+    using B = std::remove_cvref_t<decltype(bd)>;
+      if (!corrector) {
+        bd.x[i] = bd.x_n[i] + dt * (bd.v_n[i] + bd.xsph_n[i]) + (half * dt) * bd.a_n[i];
+        bd.v[i] = bd.v_n[i] + dt * bd.a_n[i];
+        if constexpr (hoop) reflect_at_axis(bd, i);
+        cap_velocity(bd, i, false);
+        bd.rho[i] = bd.rho_n[i] + dt * bd.drho_n[i];
+        bd.e[i] = bd.e_n[i] + dt * bd.de_n[i];
+        if constexpr (B::has_deviatoric) update_stress(bd, i, bd.L_n[i], dt);
+        return;
+      }
+      const vec<D> v1 = bd.v_n[i] + half * (bd.a_n[i] + bd.a[i]);
+      // The work at the time-centred velocity vbar = (v_n + v_n+1)/2 (v_n+1
+      // before the cap, whose energy is accounted on its own) instead of
+      // at the velocities v_r,n and v* that the two rate evaluations saw.
+      real de_fix = 0.0;
+      if (correct_energy) {
+        const vec<D> vbar = 0.5 * (bd.v_n[i] + v1);
+        de_fix = 0.5 * (bd.a_n[i].dot(vbar - bd.v_r_n[i]) + bd.a[i].dot(vbar - bd.v_r[i]));
+      }
+      // XSPH's part of the position, trapezoidal like the rates: x_n+1 = x_n + dt v_n +
+      // dt^2/2 a_n + dt/2 (xsph_n + xsph_n+1). (With the predictor's dt xsph_n alone the
+      // position missed dt^2/2 d(xsph)/dt and the step was first order: PySPH's impact
+      // scene, bench/PYSPH.md.)
+      bd.x[i] += half * (bd.xsph[i] - bd.xsph_n[i]);
+      bd.v[i] = v1;
+      cap_velocity(bd, i, true);
+      bd.rho[i] = bd.rho_n[i] + half * (bd.drho_n[i] + bd.drho[i]);
+      bd.e[i] = bd.e_n[i] + dt * (0.5 * (bd.de_n[i] + bd.de[i]) - de_fix);
+      if constexpr (B::has_deviatoric) {
+        const mat3 Lbar = 0.5 * (bd.L_n[i] + bd.L[i]);
+        update_stress(bd, i, Lbar, dt);
       }
     });
   }
@@ -1189,7 +1373,10 @@ class solver {
         }
         gb.S[g] = S;
         gb.Sr2[g] = Sr2;
-        if (opt_.artificial_stress > 0.0) {
+        // (R is computed at the start of each rate evaluation, before its
+        // ghost refresh; the constructor's overlap check refreshes the
+        // ghosts before any R exists, and needs none.)
+        if (opt_.artificial_stress > 0.0 && i < art_R_[I].size()) {
           mat<D> R = art_R_[I][i];
           for (std::size_t q = 0; q < opt_.symmetry.size(); ++q) {
             if (!(img[g].planes & (1u << q))) continue;
@@ -1804,6 +1991,8 @@ class solver {
   long frozen_n_ = 0;
   long steps_ = 0;
   long rhs_evals_ = 0;
+  // time_integrator::leapfrog: the bodies' rates are those of the current state's step start.
+  bool lf_ready_ = false;
   // pair_loop::symmetric: one accumulator buffer per thread over all real particles.
   std::vector<std::vector<accum>> sym_buf_;
 };
