@@ -30,7 +30,9 @@
 //                              i.e. the pair terms the gather loop really
 //                              evaluates, COUNTED (not estimated) from a KD
 //                              tree over the positions before and after the
-//                              timed steps (mean of the two), x 2 RHS per step;
+//                              timed steps (mean of the two), x the RHS
+//                              evaluations per step (rhs_per_step: 2 for the
+//                              midpoint rule, 1 for the leapfrog);
 //                              axisymmetric: pairs with the mirrored axis
 //                              ghosts included
 //   nbrs_per_particle          that pair count / N (true neighbours, self excluded)
@@ -39,6 +41,8 @@
 //
 // step_skin/2D/sg/10000/skin_pct_h:S repeats step/2D/sg/10000 with
 // sph_options::skin = S/100 (default 0.2): rebuild rate against list length.
+// step_integrator/2D/sg/10000/leapfrog:L repeats it with the midpoint rule
+// (L = 0, the default) and the leapfrog (L = 1, sph_options::integrator).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -141,6 +145,7 @@ void step_impl(benchmark::State& st, const sph_options& opt) {
     s.for_each_body([&](const auto& bd, std::size_t) { n += bd.size(); });
     const double pairs0 = count_pairs(s);
     const long rebuilds0 = s.neighbour_rebuilds();
+    const long evals0 = s.rhs_evaluations();
     for (auto _ : st) {
       const real dt = s.step();
       benchmark::DoNotOptimize(dt);
@@ -149,8 +154,10 @@ void step_impl(benchmark::State& st, const sph_options& opt) {
     const double steps = static_cast<double>(st.iterations());
     st.counters["N"] = static_cast<double>(n);
     st.counters["particle_steps_per_s"] = benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate);
+    const double evals_per_step = static_cast<double>(s.rhs_evaluations() - evals0) / steps;
+    st.counters["rhs_per_step"] = evals_per_step;
     st.counters["pair_interactions_per_s"] =
-        benchmark::Counter(2.0 * pairs, benchmark::Counter::kIsIterationInvariantRate);
+        benchmark::Counter(evals_per_step * pairs, benchmark::Counter::kIsIterationInvariantRate);
     st.counters["nbrs_per_particle"] = pairs / static_cast<double>(n);
     st.counters["rebuilds_per_step"] = static_cast<double>(s.neighbour_rebuilds() - rebuilds0) / steps;
 #ifdef _OPENMP
@@ -177,6 +184,14 @@ template <int G, bool Strength>
 void BM_step_skin(benchmark::State& st) {
   sph_options opt;
   opt.skin = 0.01 * static_cast<real>(st.range(1));
+  step_impl<G, Strength>(st, opt);
+}
+
+/// One step with the integrator range(1) (0: midpoint, 1: leapfrog): Args = {N, leapfrog}.
+template <int G, bool Strength>
+void BM_step_integrator(benchmark::State& st) {
+  sph_options opt;
+  opt.integrator = st.range(1) != 0 ? time_integrator::leapfrog : time_integrator::midpoint;
   step_impl<G, Strength>(st, opt);
 }
 
@@ -217,6 +232,15 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark("step_skin/2D/sg", BM_step_skin<2, true>)
         ->Args({10000, skin})
         ->ArgNames({"", "skin_pct_h"})
+        ->Iterations(40)
+        ->UseRealTime()
+        ->Unit(benchmark::kMillisecond);
+  // The integrators in one run: step_integrator/2D/sg/10000/leapfrog:0|1
+  // (midpoint: 2 rate evaluations per step; leapfrog: 1).
+  for (long lf : {0L, 1L})
+    benchmark::RegisterBenchmark("step_integrator/2D/sg", BM_step_integrator<2, true>)
+        ->Args({10000, lf})
+        ->ArgNames({"", "leapfrog"})
         ->Iterations(40)
         ->UseRealTime()
         ->Unit(benchmark::kMillisecond);

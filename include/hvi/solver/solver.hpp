@@ -855,15 +855,17 @@ class solver {
       if constexpr (std::remove_cvref_t<decltype(bd)>::has_deviatoric) {
         bd.S_n = bd.S;
         bd.eps_p_n = bd.eps_p;
-        if (lf) bd.L_n = bd.L;
+        if (lf) swap_out(bd.L, bd.L_n);
       }
       if constexpr (std::remove_cvref_t<decltype(bd)>::is_point) bd.pt_n = bd.pt;
       if (lf) {
-        bd.a_n = bd.a;
-        bd.xsph_n = bd.xsph;
-        bd.drho_n = bd.drho;
-        bd.de_n = bd.de;
-        bd.v_r_n = bd.v_r;
+        // The step's one evaluation overwrites every particle's rates (and
+        // v_r): the start-of-step ones move to the _n arrays instead of being copied.
+        swap_out(bd.a, bd.a_n);
+        swap_out(bd.xsph, bd.xsph_n);
+        swap_out(bd.drho, bd.drho_n);
+        swap_out(bd.de, bd.de_n);
+        swap_out(bd.v_r, bd.v_r_n);
       }
     });
     const real t0 = time_;
@@ -1006,6 +1008,14 @@ class solver {
   // the leapfrog's one evaluation (rates() records, for the leapfrog, the
   // velocity the rates saw and marks them current).
   void evaluate_step_rates() { rates(); }
+
+  // Moves `cur` into `start` and leaves `cur` sized as before (its contents
+  // are the old `start`'s, about to be overwritten by the next evaluation).
+  template <class V>
+  static void swap_out(V& cur, V& start) {
+    if (start.size() != cur.size()) start.resize(cur.size());
+    std::swap(cur, start);
+  }
 
   // The stress state of particle i after dt from its start-of-step state
   // with the velocity gradient L (both integrators, both stages).
@@ -1722,6 +1732,10 @@ class solver {
     if (!art) return 0.0;
     // W(r/h_ij, 1) = W(r, h_ij) h_ij^D (the kernels scale so).
     const real f = W * kernel::detail::ipow<D>(hij) * inv_Wdp;
+    if (opt_.artificial_stress_n == 4) {  // GMS 2001's n, the common case: two multiplications
+      const real f2 = f * f;
+      return f2 * f2;
+    }
     real fn = 1.0;
     for (int q = 0; q < opt_.artificial_stress_n; ++q) fn *= f;
     return fn;
