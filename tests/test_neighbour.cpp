@@ -604,6 +604,45 @@ TEMPLATE_TEST_CASE("verlet lists: random walk, decisions and superset property",
   CHECK(v.rebuilds() < static_cast<std::size_t>(steps) / 2);
 }
 
+TEMPLATE_TEST_CASE("verlet lists, relative criterion: a uniform drift costs no rebuild; lists stay supersets",
+                   "[neighbour][verlet]", dim1, dim2, dim3) {
+  constexpr int D = TestType::value;
+  constexpr real cutoff = D == 1 ? 0.002 : (D == 2 ? 0.03 : 0.08);
+  constexpr real skin = 0.4 * cutoff;
+  auto x = random_points<D>(500, 0.0, 1.0, 70u + D);
+  verlet_lists<D> absolute(skin), relative(skin);
+  relative.set_relative(true);
+  REQUIRE(relative.relative());
+  REQUIRE(absolute.update(x, cutoff));
+  REQUIRE(relative.update(x, cutoff));
+  // All points drift together by 10 skins: the pairs are the same, only the
+  // absolute criterion rebuilds.
+  for (auto& p : x) p += vec<D>::Constant(10.0 * skin);
+  CHECK(absolute.update(x, cutoff));
+  CHECK_FALSE(relative.update(x, cutoff));
+  CHECK(relative.lists() == true_neighbours<D>(x, cutoff + skin));  // the same lists, still exact
+  // Two groups: half the points drift, the other half stay. The relative
+  // criterion rebuilds when their spread exceeds skin/2 about its centre, i.e.
+  // at a drift of skin, and the lists stay supersets of the true neighbours
+  // on the way; the absolute one rebuilds at skin/2.
+  rng r(71u + D);
+  long rel_builds = 0, abs_builds = 0;
+  for (int s = 0; s < 60; ++s) {
+    for (std::size_t i = 0; i < x.size(); i += 2) x[i][0] += 0.05 * skin;
+    for (auto& p : x)
+      for (int k = 0; k < D; ++k) p[k] += 0.01 * skin * r.uniform(-1, 1);
+    rel_builds += relative.update(x, cutoff) ? 1 : 0;
+    abs_builds += absolute.update(x, cutoff) ? 1 : 0;
+    REQUIRE(is_superset(relative.lists(), true_neighbours<D>(x, cutoff)));
+  }
+  INFO("rebuilds over 60 steps of 0.05 skin: relative " << rel_builds << ", absolute " << abs_builds);
+  CHECK(rel_builds > 0);
+  CHECK(rel_builds < abs_builds);
+  // A non-finite displacement rebuilds.
+  x[3][0] = std::numeric_limits<real>::quiet_NaN();
+  CHECK(relative.needs_rebuild(x, cutoff));
+}
+
 TEST_CASE("verlet lists: restart from the state is bit-identical", "[neighbour][verlet]") {
   constexpr real cutoff = 0.06;
   auto x = random_points<3>(600, 0.0, 1.0, 61u);

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstddef>
 #include <span>
 #include <stdexcept>
@@ -117,6 +118,7 @@ class verlet_lists {
     const real limit2 = half * half;
     const vec<D>* const ref = state_.reference_positions.data();
     const auto n = static_cast<std::ptrdiff_t>(x.size());
+    if (relative_) return moved_apart(x, ref, limit2);
     bool moved_too_far = false;
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) reduction(|| : moved_too_far) if (n >= 4096)
@@ -129,6 +131,20 @@ class verlet_lists {
     return moved_too_far;
   }
 
+  /// The relative criterion (off by default): rebuild when some particle
+  /// moved more than margin/2 away from c + its reference position, with c
+  /// the centre of the displacements' bounding box, instead of from its
+  /// reference position. Why it is safe: a pair's distance changed by
+  /// |d_i - d_j| <= |d_i - c| + |d_j - c|, for any c. Why it pays: a body
+  /// in uniform motion (PySPH's impact scene: a projectile at 3.1 km/s onto
+  /// a plate at rest) no longer rebuilds at every skin/2 of its travel but
+  /// at every skin/2 of the displacements' spread, here about half as
+  /// often. Not for lists that mirror points across planes (symmetry
+  /// ghosts): the mirror of d_j is not d_j, and the solver keeps the
+  /// absolute criterion there.
+  void set_relative(bool on) noexcept { relative_ = on; }
+  /// Whether the relative criterion is on (see `set_relative`).
+  [[nodiscard]] bool relative() const noexcept { return relative_; }
   /// Largest displacement |x_i - reference_i| since the last build (0 with no
   /// valid build). \throws std::invalid_argument if the particle count differs
   /// from that of the last build.
@@ -220,9 +236,38 @@ class verlet_lists {
     state_.built = true;
   }
 
+  // The relative criterion: the displacements' bounding box, its centre c,
+  // then whether some |d_i - c|^2 exceeds limit2 (NaN counts as too far).
+  static bool moved_apart(std::span<const vec<D>> x, const vec<D>* ref, real limit2) {
+    const auto n = static_cast<std::ptrdiff_t>(x.size());
+    vec<D> lo = vec<D>::Constant(std::numeric_limits<real>::infinity());
+    vec<D> hi = vec<D>::Constant(-std::numeric_limits<real>::infinity());
+    bool finite = true;
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      const vec<D> d = x[k] - ref[k];
+      finite = finite && d.allFinite();
+      lo = lo.cwiseMin(d);
+      hi = hi.cwiseMax(d);
+    }
+    if (!finite) return true;
+    const vec<D> c = real(0.5) * (lo + hi);
+    bool moved_too_far = false;
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) reduction(|| : moved_too_far) if (n >= 4096)
+#endif
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      const real d2 = (x[k] - ref[k] - c).squaredNorm();
+      moved_too_far = moved_too_far || !(d2 <= limit2);
+    }
+    return moved_too_far;
+  }
+
   Search search_;
   verlet_state<D> state_;
   csr_list lists_;
+  bool relative_ = false;
 };
 
 }  // namespace hvi::neighbour

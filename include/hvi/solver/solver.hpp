@@ -1270,6 +1270,12 @@ class solver {
     });
     const real cutoff = kernel_type::support * hmax;
     nb_.set_skin(opt_.skin * hmax);
+    // Without symmetry ghosts the lists are rebuilt on the particles'
+    // relative displacements (verlet_lists::set_relative: a body in uniform
+    // motion costs no rebuilds of its own); with them, on the absolute ones,
+    // which the ghost selection below relies on. Either way the lists are
+    // supersets of the interacting pairs, so the results are the same.
+    nb_.set_relative(opt_.symmetry.empty());
     refresh_ghosts();
     gather_positions();
     if (!opt_.symmetry.empty() && nb_.needs_rebuild(std::span<const vec<D>>(all_x_), cutoff)) {
