@@ -227,23 +227,21 @@ int main(int argc, char** argv) {
   register_family<2, true>(sizes_2d, 4e5, 5);
   register_family<3, false>(sizes_3d, 1.6e5, 3);
   register_family<3, true>(sizes_3d, 1.6e5, 3);
+  // One option varied on step/2D/sg/10000, 40 steps each: name/10000/<arg_name>:<value>.
+  auto variants = [](const char* name, void (*fn)(benchmark::State&), const char* arg_name, std::vector<long> values) {
+    for (long v : values)
+      benchmark::RegisterBenchmark(name, fn)
+          ->Args({10000, v})
+          ->ArgNames({"", arg_name})
+          ->Iterations(40)
+          ->UseRealTime()
+          ->Unit(benchmark::kMillisecond);
+  };
   // The Verlet skin against the rebuild rate: step_skin/2D/sg/10000/<skin in % of h>.
-  for (long skin : {10L, 20L, 30L, 40L, 60L})
-    benchmark::RegisterBenchmark("step_skin/2D/sg", BM_step_skin<2, true>)
-        ->Args({10000, skin})
-        ->ArgNames({"", "skin_pct_h"})
-        ->Iterations(40)
-        ->UseRealTime()
-        ->Unit(benchmark::kMillisecond);
+  variants("step_skin/2D/sg", BM_step_skin<2, true>, "skin_pct_h", {10, 20, 30, 40, 60});
   // The integrators in one run: step_integrator/2D/sg/10000/leapfrog:0|1
   // (midpoint: 2 rate evaluations per step; leapfrog: 1).
-  for (long lf : {0L, 1L})
-    benchmark::RegisterBenchmark("step_integrator/2D/sg", BM_step_integrator<2, true>)
-        ->Args({10000, lf})
-        ->ArgNames({"", "leapfrog"})
-        ->Iterations(40)
-        ->UseRealTime()
-        ->Unit(benchmark::kMillisecond);
+  variants("step_integrator/2D/sg", BM_step_integrator<2, true>, "leapfrog", {0, 1});
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

@@ -117,18 +117,8 @@ class verlet_lists {
     const real half = real(0.5) * margin;
     const real limit2 = half * half;
     const vec<D>* const ref = state_.reference_positions.data();
-    const auto n = static_cast<std::ptrdiff_t>(x.size());
     if (relative_) return moved_apart(x, ref, limit2);
-    bool moved_too_far = false;
-#ifdef _OPENMP
-#pragma omp parallel for schedule(static) reduction(|| : moved_too_far) if (n >= 4096)
-#endif
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      const real d2 = detail::distance_squared<D>(x[k], ref[k]);
-      moved_too_far = moved_too_far || !(d2 <= limit2);  // NaN counts as too far
-    }
-    return moved_too_far;
+    return any_beyond(x, ref, vec<D>::Zero(), limit2);
   }
 
   /// The relative criterion (off by default): rebuild when some particle
@@ -251,14 +241,20 @@ class verlet_lists {
       hi = hi.cwiseMax(d);
     }
     if (!finite) return true;
-    const vec<D> c = real(0.5) * (lo + hi);
+    return any_beyond(x, ref, real(0.5) * (lo + hi), limit2);
+  }
+
+  // Whether some |x_i - ref_i - c|^2 exceeds limit2 (NaN counts as too far).
+  // Parallel with OpenMP.
+  static bool any_beyond(std::span<const vec<D>> x, const vec<D>* ref, const vec<D>& c, real limit2) {
+    const auto n = static_cast<std::ptrdiff_t>(x.size());
     bool moved_too_far = false;
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) reduction(|| : moved_too_far) if (n >= 4096)
 #endif
     for (std::ptrdiff_t i = 0; i < n; ++i) {
       const auto k = static_cast<std::size_t>(i);
-      const real d2 = (x[k] - ref[k] - c).squaredNorm();
+      const real d2 = detail::distance_squared<D>(x[k] - c, ref[k]);
       moved_too_far = moved_too_far || !(d2 <= limit2);
     }
     return moved_too_far;

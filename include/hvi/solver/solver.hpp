@@ -84,6 +84,7 @@
 #include <string>
 #include <tuple>
 #include <utility>
+#include <type_traits>
 #include <vector>
 
 #ifdef _OPENMP
@@ -713,14 +714,24 @@ class solver {
     b::put<std::uint8_t>(os, lf ? 1 : 0);
     if (lf)
       for_each_body([&](const auto& bd, std::size_t) {
-        b::put_mats(os, bd.a);
-        b::put_mats(os, bd.xsph);
-        b::put_vec(os, bd.drho);
-        b::put_vec(os, bd.de);
-        b::put_vec(os, bd.mu_max);
-        b::put_mats(os, bd.v_r);
-        if constexpr (std::remove_cvref_t<decltype(bd)>::has_deviatoric) b::put_mats(os, bd.L);
+        leapfrog_rate_fields(bd, [&](const auto& f) {
+          if constexpr (std::is_same_v<std::remove_cvref_t<decltype(f)>, std::vector<real>>) b::put_vec(os, f);
+          else b::put_mats(os, f);
+        });
       });
+  }
+
+  // The fields a leapfrog step starts from (see time_integrator), in the
+  // order the checkpoint stores them: f(field) for each.
+  template <class Body, class F>
+  static void leapfrog_rate_fields(Body& bd, F&& f) {
+    f(bd.a);
+    f(bd.xsph);
+    f(bd.drho);
+    f(bd.de);
+    f(bd.mu_max);
+    f(bd.v_r);
+    if constexpr (std::remove_cvref_t<Body>::has_deviatoric) f(bd.L);
   }
 
   /// Restores a state written by `save` into this solver, which must hold
@@ -804,13 +815,10 @@ class solver {
     b::get(is, lf);
     if (lf)
       for_each_body([&](auto& bd, std::size_t) {
-        b::get_mats(is, bd.a);
-        b::get_mats(is, bd.xsph);
-        b::get_vec(is, bd.drho);
-        b::get_vec(is, bd.de);
-        b::get_vec(is, bd.mu_max);
-        b::get_mats(is, bd.v_r);
-        if constexpr (std::remove_cvref_t<decltype(bd)>::has_deviatoric) b::get_mats(is, bd.L);
+        leapfrog_rate_fields(bd, [&](auto& f) {
+          if constexpr (std::is_same_v<std::remove_cvref_t<decltype(f)>, std::vector<real>>) b::get_vec(is, f);
+          else b::get_mats(is, f);
+        });
       });
     // A midpoint solver ignores stored rates (it evaluates its own); a
     // leapfrog one given a file without them evaluates them at its first step.
@@ -826,7 +834,7 @@ class solver {
   /// particle, field, material and step) or a density leaves the EOS's range.
   real step() {
     const bool lf = opt_.integrator == time_integrator::leapfrog;
-    if (!lf || !lf_ready_) evaluate_step_rates();
+    if (!lf || !lf_ready_) rates();  // the leapfrog reuses the last evaluation's rates otherwise
     dt_limit lim = limit();
     real dt = lim.dt;
     if (opt_.dt_fixed > 0.0) {
@@ -835,7 +843,7 @@ class solver {
     }
     while (opt_.freeze_below_dt_min && std::isfinite(dt) && dt > 0.0 && dt < opt_.dt_min) {
       freeze(lim.body, lim.particle);
-      evaluate_step_rates();  // without the frozen particle's contributions to its neighbours' rates
+      rates();  // without the frozen particle's contributions to its neighbours' rates
       lim = limit();
       dt = opt_.dt_fixed > 0.0 ? opt_.dt_fixed : lim.dt;
     }
@@ -873,7 +881,7 @@ class solver {
       advance_leapfrog(dt, false);
       time_ = t0 + dt;
       derive();
-      evaluate_step_rates();
+      rates();
       advance_leapfrog(dt, true);
     } else {
       advance(0.5 * dt, false);
@@ -1002,12 +1010,6 @@ class solver {
       }
     });
   }
-
-  // The rates of the current state, for a step's start (the midpoint rule;
-  // the leapfrog's first step and after a freeze or invalidate_rates) or
-  // the leapfrog's one evaluation (rates() records, for the leapfrog, the
-  // velocity the rates saw and marks them current).
-  void evaluate_step_rates() { rates(); }
 
   // Moves `cur` into `start` and leaves `cur` sized as before (its contents
   // are the old `start`'s, about to be overwritten by the next evaluation).
