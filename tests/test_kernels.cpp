@@ -11,11 +11,13 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "hvi/core/exp.hpp"
 #include "hvi/kernel/correction.hpp"
 #include "hvi/kernel/cubic_bspline.hpp"
 #include "hvi/kernel/gaussian.hpp"
@@ -787,6 +789,63 @@ TEMPLATE_TEST_CASE("the fused pair evaluation equals W and dW/dr / r", "[kernel]
 
 static_assert(hk::HasFusedPair<hk::gaussian, 2> && hk::HasFusedPair<hk::cubic_bspline, 3> &&
               !hk::HasFusedPair<hk::wendland_c2, 2>);
+static_assert(hk::HasBatchedPairs<hk::gaussian, 2> && !hk::HasBatchedPairs<hk::cubic_bspline, 2>);
+
+namespace {
+// evaluate_pairs (the pair loops' batched form) against evaluate_pair, pair
+// by pair, over random pairs inside the support with mixed h_ij.
+template <int D, class K>
+void check_evaluate_pairs() {
+  std::mt19937_64 gen(3 + D);
+  std::uniform_real_distribution<real> uq(1e-6, 0.999999), uh(0.5e-4, 2e-4);
+  constexpr std::size_t n = 1000;
+  std::vector<real> r2(n), h(n), W(n, -1.0), g(n, -1.0);
+  for (std::size_t k = 0; k < n; ++k) {
+    h[k] = uh(gen);
+    const real r = uq(gen) * K::support * h[k];
+    r2[k] = r * r;
+  }
+  hk::evaluate_pairs<D, K>(n, r2.data(), h.data(), W.data(), g.data());
+  std::size_t same = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const hk::pair_value pv = hk::evaluate_pair<D, K>(r2[k], h[k]);
+    same += pv.W == W[k] && pv.dWdr_over_r == g[k];
+  }
+  INFO(K::name << " D = " << D);
+  CHECK(same == n);
+}
+}  // namespace
+
+TEMPLATE_TEST_CASE("the batched pair evaluation equals the fused one bit for bit", "[kernel]", HVI_ALL_KERNELS) {
+  check_evaluate_pairs<1, TestType>();
+  check_evaluate_pairs<2, TestType>();
+  check_evaluate_pairs<3, TestType>();
+}
+
+TEST_CASE("exp_inline: within 1.5 eps of std::exp over the Gaussian's range and down to -708", "[kernel]") {
+  // hvi::detail::exp_inline (core/exp.hpp), the Gaussian kernel's exp: its
+  // relative error against std::exp (itself within 1 ulp), in units of the
+  // double epsilon 2^-52, over 1e7 random arguments in (-9, 0] (the
+  // kernel's -q^2) and 1e7 evenly spaced ones in [-708, 0].
+  std::mt19937_64 gen(5);
+  std::uniform_real_distribution<real> u(-9.0, 0.0);
+  real worst = 0;
+  std::size_t exact = 0;
+  constexpr int n = 10'000'000;
+  for (int k = 0; k < 2 * n; ++k) {
+    const real x = k < n ? u(gen) : -708.0 * (k - n) / n;
+    const real ref = std::exp(x), got = hvi::detail::exp_inline(x);
+    exact += got == ref;
+    worst = std::max(worst, std::abs(got - ref) / ref / std::numeric_limits<real>::epsilon());
+  }
+  INFO("worst relative error " << worst << " eps; equal to std::exp in " << exact << " of " << 2 * n);
+  CHECK(worst < 1.5);
+  CHECK(exact > n);  // most values are the same double
+  CHECK(hvi::detail::exp_inline(0.0) == 1.0);
+  CHECK(hvi::detail::exp_inline(-9.0) == Approx(hk::gaussian::exp_m9).epsilon(4.5e-16));
+  CHECK(hvi::detail::exp_inline(1.0) == Approx(std::numbers::e).epsilon(4.5e-16));
+  CHECK(std::isnan(hvi::detail::exp_inline(std::numeric_limits<real>::quiet_NaN())));
+}
 
 TEST_CASE("kernel names", "[kernel]") {
   CHECK(std::string(hk::cubic_bspline::name) == "cubic_bspline");

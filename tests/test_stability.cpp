@@ -11,7 +11,10 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <random>
 #include <vector>
+
+#include <Eigen/Eigenvalues>
 
 #include "hvi/boundary/fixed_velocity.hpp"
 #include "hvi/material/cards/cards.hpp"
@@ -62,6 +65,33 @@ TEST_CASE("artificial stress: R is -eps sigma/rho^2 along the tensile principal 
   CHECK((R - R.transpose()).norm() == 0.0);
   // Pure compression: exactly zero; 1D and 3D hydrostatic tension: -eps |p| / rho^2 I.
   CHECK(artificial_stress_tensor<2>(mat<2>(-3.0 * mat<2>::Identity()), rho, eps).isZero(0.0));
+  // Both principal stresses tensile: R = -eps sigma / rho^2 exactly.
+  const mat<2> both = Q * vec<2>(4.0, 1.0).asDiagonal() * Q.transpose();
+  CHECK((artificial_stress_tensor<2>(both, rho, eps) + (eps / (rho * rho)) * both).norm() < 1e-15);
+  // The 2D closed form against the principal-frame construction (Eigen's
+  // eigen-solver) over random stress states of every sign pattern, GPa scale.
+  std::mt19937_64 gen(7);
+  std::uniform_real_distribution<double> u(-1e9, 1e9);
+  double worst = 0.0;
+  int n_one = 0, n_two = 0, n_none = 0;
+  for (int t = 0; t < 20000; ++t) {
+    mat<2> sg;
+    sg(0, 0) = u(gen);
+    sg(1, 1) = u(gen);
+    sg(0, 1) = sg(1, 0) = (t % 4 == 0 ? 1e-6 : 1.0) * u(gen);  // also nearly principal frames
+    Eigen::SelfAdjointEigenSolver<mat<2>> es(sg);
+    vec<2> r;
+    for (int a = 0; a < 2; ++a) r[a] = es.eigenvalues()[a] > 0.0 ? -eps * es.eigenvalues()[a] / (rho * rho) : 0.0;
+    const int tensile = (es.eigenvalues().array() > 0.0).count();
+    (tensile == 0 ? n_none : tensile == 1 ? n_one : n_two) += 1;
+    const mat<2> ref = es.eigenvectors() * r.asDiagonal() * es.eigenvectors().transpose();
+    const mat<2> got = artificial_stress_tensor<2>(sg, rho, eps);
+    worst = std::max(worst, (got - ref).norm() / (eps * sg.norm() / (rho * rho)));
+  }
+  CHECK(n_none > 2000);  // every branch sampled
+  CHECK(n_one > 2000);
+  CHECK(n_two > 2000);
+  CHECK(worst < 1e-14);
   mat<1> s1;
   s1 << 8.0;
   CHECK(artificial_stress_tensor<1>(s1, rho, eps)(0, 0) == Approx(-0.6));

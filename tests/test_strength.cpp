@@ -84,6 +84,40 @@ TEST_CASE("incremental rotation: the closed-form Cayley transform equals (I - K)
   CHECK(incremental_rotation(mat3::Zero(), 1.0) == mat3::Identity());
 }
 
+TEST_CASE("rotate_stress: the plane-spin path equals Q A Q^T to round-off, and 3D spins take the general product",
+          "[strength][deviatoric]") {
+  // rotate_stress writes Q A Q^T out when the spin is about the 3-axis alone
+  // (every 2D planar and axisymmetric L); against the explicit product with
+  // incremental_rotation, for random symmetric A (with out-of-plane entries,
+  // as in axisymmetric or orthotropic states) and spins of 1e-3 to 1e3 rad
+  // per step.
+  std::mt19937 gen(11);
+  std::normal_distribution<double> nd;
+  double worst = 0;
+  int planar = 0;
+  for (int k = 0; k < 4000; ++k) {
+    mat3 L = mat3::Zero(), A;
+    const bool plane = k % 2 == 0;
+    for (int i = 0; i < 9; ++i) {
+      const int r = i / 3, c = i % 3;
+      const bool out = r != c && (r == 2 || c == 2);
+      if (!(plane && out)) L(r, c) = nd(gen) * std::pow(10.0, k % 7 - 3);
+      A(r, c) = nd(gen) * 1e9;
+    }
+    A = 0.5 * (A + A.transpose()).eval();
+    const mat3 W = 0.5 * (L - L.transpose());
+    planar += W(0, 2) == 0.0 && W(1, 2) == 0.0;
+    const double dt = 0.3;
+    const mat3 Q = incremental_rotation(W, dt);
+    const mat3 ref = Q * A * Q.transpose();
+    const mat3 got = rotate_stress(A, W, dt);
+    worst = std::max(worst, (got - ref).cwiseAbs().maxCoeff() / A.cwiseAbs().maxCoeff());
+    if (plane) CHECK(got == mat3(got.transpose()));  // written out symmetric (the general product is only to round-off)
+  }
+  CHECK(planar == 2000);  // both paths sampled equally
+  CHECK(worst < 1e-14);
+}
+
 TEST_CASE("Steinberg-Guinan: G and Y of Al 2024-T4 against hand values", "[strength][sg]") {
   const auto sg = steinberg_guinan::from("Al2024-T4", al2024_sg());
   // State: p = 10 GPa, eta = rho/rho0 = 1.1, T = 500 K, eps_p = 0.01.

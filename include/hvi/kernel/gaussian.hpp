@@ -3,14 +3,19 @@
 /// Gaussian kernel truncated at q = 3 and renormalised for the truncation.
 
 #include <cmath>
+#include <cstddef>
 #include <numbers>
 
+#include "hvi/core/exp.hpp"
 #include "hvi/kernel/kernel.hpp"
 
 namespace hvi::kernel {
 
 /// Gaussian kernel \f$\exp(-q^2)\f$, q = r/h, truncated at q = 3 and
 /// renormalised exactly for the truncation.
+///
+/// Its exponential is hvi::detail::exp_inline (within 2 ulp of std::exp,
+/// core/exp.hpp), in W, dWdr and the pair loop's batched `pairs` alike.
 ///
 /// The untruncated kernel (Gingold & Monaghan 1977; Monaghan 1992, ARA&A 30,
 /// 543) is \f$ W = \frac{1}{\pi^{D/2} h^D} e^{-q^2} \f$. Cutting it at q = 3
@@ -71,7 +76,7 @@ struct gaussian {
   static real W(real r, real h) noexcept {
     if (r >= support * h) return real(0);
     const real q = r / h;
-    return sigma<D>() / detail::ipow<D>(h) * std::exp(-q * q);
+    return sigma<D>() / detail::ipow<D>(h) * hvi::detail::exp_inline(-q * q);
   }
 
   /// Radial derivative dW/dr = -2 q W / h for r < 3h, zero for r >= 3h
@@ -81,7 +86,7 @@ struct gaussian {
   static real dWdr(real r, real h) noexcept {
     if (r >= support * h) return real(0);
     const real q = r / h;
-    return real(-2) * q * sigma<D>() / detail::ipow<D + 1>(h) * std::exp(-q * q);
+    return real(-2) * q * sigma<D>() / detail::ipow<D + 1>(h) * hvi::detail::exp_inline(-q * q);
   }
 
   /// W and (dW/dr)/r from the squared distance r2 with one exp and no square
@@ -93,8 +98,23 @@ struct gaussian {
     const real inv_h = real(1) / h;
     const real q2 = r2 * inv_h * inv_h;
     if (q2 >= support * support) return {};
-    const real w = sigma<D>() * detail::ipow<D>(inv_h) * std::exp(-q2);
+    const real w = sigma<D>() * detail::ipow<D>(inv_h) * hvi::detail::exp_inline(-q2);
     return {w, r2 > real(0) ? real(-2) * w * inv_h * inv_h : real(0)};
+  }
+
+  /// `pair` for n pairs at once (kernel.hpp, `evaluate_pairs`), for
+  /// 0 < r2[k] < 9 h[k]^2: a loop without branches, which the compiler
+  /// vectorises, exp included. The same values as `pair`, bit for bit.
+  template <int D>
+    requires(D >= 1 && D <= 3)
+  HVI_ALWAYS_INLINE static void pairs(std::size_t n, const real* r2, const real* h, real* W, real* dWdr_over_r) noexcept {
+#pragma omp simd
+    for (std::size_t k = 0; k < n; ++k) {
+      const real inv_h = real(1) / h[k];
+      const real w = sigma<D>() * detail::ipow<D>(inv_h) * hvi::detail::exp_inline(-(r2[k] * inv_h * inv_h));
+      W[k] = w;
+      dWdr_over_r[k] = real(-2) * w * inv_h * inv_h;
+    }
   }
 };
 

@@ -26,6 +26,7 @@
 
 #include <cmath>
 #include <concepts>
+#include <cstddef>
 
 #include "hvi/core/types.hpp"
 
@@ -125,6 +126,33 @@ template <int D, class K>
     out.W = K::template W<D>(r, h);
     out.dWdr_over_r = r > real(0) ? K::template dWdr<D>(r, h) / r : real(0);
     return out;
+  }
+}
+
+/// Whether kernel K supplies a batched `pairs<D>(n, r2, h, W, dWdr_over_r)`
+/// (`evaluate_pairs`).
+template <class K, int D>
+concept HasBatchedPairs = requires(std::size_t n, const real* r2, const real* h, real* W, real* g) {
+  K::template pairs<D>(n, r2, h, W, g);
+};
+
+/// `evaluate_pair` for n pairs at once: W[k] and dWdr_over_r[k] at squared
+/// distance r2[k] and smoothing length h[k], k < n, for pairs inside the
+/// support with r2 > 0 (the pair loop has already dropped the others). Uses
+/// the kernel's batched `pairs` where it has one (the Gaussian: its exp
+/// vectorised), otherwise `evaluate_pair` pair by pair; the values are
+/// `evaluate_pair`'s either way.
+template <int D, class K>
+  requires Kernel<K, D>
+HVI_ALWAYS_INLINE void evaluate_pairs(std::size_t n, const real* r2, const real* h, real* W, real* dWdr_over_r) noexcept {
+  if constexpr (HasBatchedPairs<K, D>) {
+    K::template pairs<D>(n, r2, h, W, dWdr_over_r);
+  } else {
+    for (std::size_t k = 0; k < n; ++k) {
+      const pair_value v = evaluate_pair<D, K>(r2[k], h[k]);
+      W[k] = v.W;
+      dWdr_over_r[k] = v.dWdr_over_r;
+    }
   }
 }
 

@@ -27,6 +27,7 @@
 /// momentum stays conserved to round-off.
 
 #include <Eigen/Eigenvalues>
+#include <cmath>
 
 #include "hvi/core/types.hpp"
 
@@ -44,6 +45,24 @@ template <int D>
     mat<1> r;
     r(0, 0) = sigma(0, 0) > 0.0 ? k * sigma(0, 0) : 0.0;
     return r;
+  } else if constexpr (D == 2) {
+    // Closed form (no eigenvector solve): with sigma = [[a, b], [b, c]] the
+    // principal stresses are s_1,2 = m +- rad, m = (a + c)/2, rad =
+    // sqrt(((a - c)/2)^2 + b^2). Both tensile: R = k sigma. Only s_1 tensile:
+    // R = k s_1 P_1 with the projector onto its principal direction P_1 =
+    // (sigma - s_2 I)/(s_1 - s_2) (Cayley-Hamilton; s_1 - s_2 = 2 rad > 0
+    // there, and rad >= |m| keeps it well conditioned). The same R as the
+    // principal-frame construction to round-off (tests/test_stability.cpp);
+    // why: the 2D eigen-solver took 5% of a 1-thread step on the PySPH scene
+    // (perf, 2026-12-21).
+    const real m = 0.5 * (sigma(0, 0) + sigma(1, 1)), d = 0.5 * (sigma(0, 0) - sigma(1, 1));
+    const real rad = std::sqrt(d * d + sigma(0, 1) * sigma(0, 1));
+    const real s1 = m + rad, s2 = m - rad;
+    if (!(s1 > 0.0)) return mat<2>::Zero();
+    if (s2 > 0.0) return k * sigma;
+    mat<2> P = sigma;
+    P.diagonal().array() -= s2;
+    return (k * s1 / (2.0 * rad)) * P;
   } else {
     Eigen::SelfAdjointEigenSolver<mat<D>> es;
     es.computeDirect(sigma);  // closed form for 2 x 2 and 3 x 3

@@ -425,6 +425,7 @@ class solver {
       : opt_(opt), bc_(std::move(bc)), bodies_(std::move(b)...) {
     static_assert(n_bodies >= 1, "a solver needs at least one body");
     opt_.validate();
+    inv_Wdp_ = 1.0 / kernel_type::template W<D>(opt_.artificial_stress_spacing, 1.0);
     if constexpr (hoop) {
       bool have_axis = false;
       for (const auto& pl : opt_.symmetry) have_axis = have_axis || (pl.axis == 1 && pl.position == 0.0);
@@ -1766,7 +1767,7 @@ class solver {
     row r{b.x[i], b.v[i], b.rho[i], b.h[i], b.c[i], b.pr2[i], mat<D>::Zero(), 0.0};
     if constexpr (Body::has_deviatoric) r.S_r2 = b.Sr2[i].template topLeftCorner<D, D>();
     if (Dev && (Ri != nullptr || Rb != nullptr))
-      r.inv_Wdp = 1.0 / kernel_type::template W<D>(opt_.artificial_stress_spacing, 1.0);
+      r.inv_Wdp = inv_Wdp_;
     return r;
   }
 
@@ -1783,7 +1784,6 @@ class solver {
     const auto hi = static_cast<std::uint32_t>(block_hi);
     auto first = std::lower_bound(nbrs.begin(), nbrs.end(), lo);
     auto last = std::lower_bound(first, nbrs.end(), hi);
-    constexpr real support = kernel_type::support;
     constexpr bool devA = BodyA::has_deviatoric, devB = BodyB::has_deviatoric;
     const auto [xi, vi, rhoi, hi_, ci, pi_r2, Si_r2, inv_Wdp] = row_of<devA || devB>(ba, i, Ri, Rb);
     const bool art = inv_Wdp > 0.0;
@@ -1798,39 +1798,39 @@ class solver {
       inv_ri = 1.0 / radius(ba, i);
       inv_2pi_ri = inv_ri / (2.0 * std::numbers::pi);
     }
-    for (auto it = first; it != last; ++it) {
-      const std::size_t j = *it - lo;
-      if (Same && j == i) continue;
-      const vec<D> xij = xi - bb.x[j];
-      const real r2 = xij.squaredNorm();
-      const real hij = 0.5 * (hi_ + bb.h[j]);
-      if (r2 >= support * support * hij * hij || r2 == 0.0) continue;
-      if constexpr (hoop && !Ghost) acc.n_real += bb.m[j] > 0.0 ? 1 : 0;
-      // W and (dW/dr)/r in one kernel evaluation (one exp and no square root
-      // for the Gaussian).
-      const kernel::pair_value kv = kernel::evaluate_pair<D, kernel_type>(r2, hij);
-      const vec<D> gW = kv.dWdr_over_r * xij;
-      const vec<D> vij = vi - bb.v[j];
-      const real rhoj = bb.rho[j];
-      const real inv_rhobar = 2.0 / (rhoi + rhoj);  // for the viscosity and XSPH
-      const real vgW = vij.dot(gW);
-      real Pi, mu;
-      viscosity(vij.dot(xij), r2, hij, ci, bb.c[j], inv_rhobar, Pi, mu);
-      acc.mu_max = std::max(acc.mu_max, -mu);
-      real mj;
-      if constexpr (hoop) mj = bb.mp[j];  // area mass (ring mass / 2 pi r)
-      else mj = bb.m[j];
-      [[maybe_unused]] real mjw = mj;
-      if constexpr (hoop) {
-        if (weighted) {
-          if constexpr (Ghost) mjw = mj * bb.x[j][1] * inv_ri;
-          else mjw = bb.m[j] * inv_2pi_ri;
+    pair_chunk ch;  // the row in chunks (pair_chunk)
+    for (auto it = first; it != last;) {
+      const std::size_t n = ch.load(it, last, lo, xi, hi_, bb, Same ? i : no_skip);
+      for (std::size_t c = 0; c < n; ++c) {
+        const std::size_t j = ch.j[c];
+        const vec<D> xij = xi - bb.x[j];
+        const real r2 = ch.r2[c];
+        const real hij = ch.h[c];
+        if constexpr (hoop && !Ghost) acc.n_real += bb.m[j] > 0.0 ? 1 : 0;
+        const kernel::pair_value kv{ch.W[c], ch.g[c]};
+        const vec<D> gW = kv.dWdr_over_r * xij;
+        const vec<D> vij = vi - bb.v[j];
+        const real rhoj = bb.rho[j];
+        const real inv_rhobar = 2.0 / (rhoi + rhoj);  // for the viscosity and XSPH
+        const real vgW = vij.dot(gW);
+        real Pi, mu;
+        viscosity(vij.dot(xij), r2, hij, ci, bb.c[j], inv_rhobar, Pi, mu);
+        acc.mu_max = std::max(acc.mu_max, -mu);
+        real mj;
+        if constexpr (hoop) mj = bb.mp[j];  // area mass (ring mass / 2 pi r)
+        else mj = bb.m[j];
+        [[maybe_unused]] real mjw = mj;
+        if constexpr (hoop) {
+          if (weighted) {
+            if constexpr (Ghost) mjw = mj * bb.x[j][1] * inv_ri;
+            else mjw = bb.m[j] * inv_2pi_ri;
+          }
         }
+        mat<D> Sj = mat<D>::Zero();
+        if constexpr (devB) Sj = bb.Sr2[j].template topLeftCorner<D, D>();
+        add_side<devA, devB>(acc, gW, vij, vgW, Pi, kv.W, inv_rhobar, mj, mjw, weighted, bb.vol[j], pi_r2, bb.pr2[j], Si_r2, Sj,
+                             art, art_factor(art, kv.W, hij, inv_Wdp), Ri, Rb ? Rb + j : nullptr);
       }
-      mat<D> Sj = mat<D>::Zero();
-      if constexpr (devB) Sj = bb.Sr2[j].template topLeftCorner<D, D>();
-      add_side<devA, devB>(acc, gW, vij, vgW, Pi, kv.W, inv_rhobar, mj, mjw, weighted, bb.vol[j], pi_r2, bb.pr2[j], Si_r2, Sj,
-                           art, art_factor(art, kv.W, hij, inv_Wdp), Ri, Rb ? Rb + j : nullptr);
     }
     if constexpr (Ghost && hoop) {
       // Axis ghosts in the conservative form: the work of the ghosts' forces is booked as the
@@ -1863,7 +1863,6 @@ class solver {
     auto first = std::lower_bound(nbrs.begin(), nbrs.end(), start);
     auto last = std::lower_bound(first, nbrs.end(), hi);
     accum* const bj_base = buf.data() + lo;
-    constexpr real support = kernel_type::support;
     constexpr bool devA = BodyA::has_deviatoric, devB = BodyB::has_deviatoric;
     const auto [xi, vi, rhoi, hi_, ci, pi_r2, Si_r2, inv_Wdp] = row_of<devA || devB>(ba, i, Ri, Rb);
     const bool art = inv_Wdp > 0.0;
@@ -1877,114 +1876,156 @@ class solver {
       inv_2pi_ri = 1.0 / (2.0 * std::numbers::pi * radius(ba, i));
     }
     const real Vi = ba.vol[i];
-    for (auto it = first; it != last; ++it) {
-      const std::size_t j = *it - lo;
-      const vec<D> xij = xi - bb.x[j];
-      const real r2 = xij.squaredNorm();
-      const real hij = 0.5 * (hi_ + bb.h[j]);
-      if (r2 >= support * support * hij * hij || r2 == 0.0) continue;
-      accum& bj = bj_base[j];
-      if constexpr (hoop) {
-        acc.n_real += bb.m[j] > 0.0 ? 1 : 0;
-        bj.n_real += ba.m[i] > 0.0 ? 1 : 0;
-      }
-      const kernel::pair_value kv = kernel::evaluate_pair<D, kernel_type>(r2, hij);
-      const vec<D> gW = kv.dWdr_over_r * xij;
-      const vec<D> vij = vi - bb.v[j];
-      const real inv_rhobar = 2.0 / (rhoi + bb.rho[j]);
-      const real vgW = vij.dot(gW);
-      real Pi, mu;
-      viscosity(vij.dot(xij), r2, hij, ci, bb.c[j], inv_rhobar, Pi, mu);
-      acc.mu_max = std::max(acc.mu_max, -mu);
-      bj.mu_max = std::max(bj.mu_max, -mu);
-      real mj;
-      if constexpr (hoop) mj = bb.mp[j];
-      else mj = bb.m[j];
-      [[maybe_unused]] real mjw = mj, miw = mi;
-      if constexpr (hoop) {
-        if (weighted) {
-          mjw = bb.m[j] * inv_2pi_ri;
-          miw = ba.m[i] / (2.0 * std::numbers::pi * radius(bb, j));
+    pair_chunk ch;  // the row in chunks (pair_chunk)
+    for (auto it = first; it != last;) {
+      const std::size_t n = ch.load(it, last, lo, xi, hi_, bb, no_skip);
+      for (std::size_t c = 0; c < n; ++c) {
+        const std::size_t j = ch.j[c];
+        const vec<D> xij = xi - bb.x[j];
+        const real r2 = ch.r2[c];
+        const real hij = ch.h[c];
+        accum& bj = bj_base[j];
+        if constexpr (hoop) {
+          acc.n_real += bb.m[j] > 0.0 ? 1 : 0;
+          bj.n_real += ba.m[i] > 0.0 ? 1 : 0;
         }
-      }
-      mat<D> Sj = mat<D>::Zero();
-      if constexpr (devB) Sj = bb.Sr2[j].template topLeftCorner<D, D>();
-      const real fn = art_factor(art, kv.W, hij, inv_Wdp);
-      const mat<D>* Rj = Rb ? Rb + j : nullptr;
-      if (hoop && weighted) {
-        // The two sides carry different weights: each its own terms.
-        add_side<devA, devB>(acc, gW, vij, vgW, Pi, kv.W, inv_rhobar, mj, mjw, weighted, bb.vol[j], pi_r2, bb.pr2[j], Si_r2,
-                             Sj, art, fn, Ri, Rj);
-        add_side<devB, devA>(bj, -gW, -vij, vgW, Pi, kv.W, inv_rhobar, mi, miw, weighted, Vi, bb.pr2[j], pi_r2, Sj, Si_r2,
-                             art, fn, Rj, Ri);
-        continue;
-      }
-      // Unweighted: add_side's terms for j are those for i with -grad W and
-      // -v_ij, i.e. the same force F and work E per unit mass of the
-      // neighbour, with opposite sign for F: computed once.
-      const real coef = pi_r2 + bb.pr2[j] + Pi;
-      vec<D> F = -coef * gW;
-      // E: the pair work per unit mass of the neighbour for the symmetric
-      // form (the same for both sides); Ei, Ej: each side's own (twice, as
-      // the accumulated de is halved) for energy_form::own_stress, Ei + Ej = 2 E.
-      const bool own = own_energy();
-      real E = coef * vgW;
-      real Ei = (2.0 * pi_r2 + Pi) * vgW, Ej = (2.0 * bb.pr2[j] + Pi) * vgW;
-      real Ev = Pi * vgW;
-      if constexpr (devA || devB) {
-        mat<D> Spq;
-        if constexpr (devA && devB) Spq = Si_r2 + Sj;
-        else if constexpr (devA) Spq = Si_r2;
-        else Spq = Sj;
-        const vec<D> SgW = Spq * gW;
-        F += SgW;
-        E -= vij.dot(SgW);
-        if (own) {
-          if constexpr (devA) Ei -= 2.0 * vij.dot(Si_r2 * gW);
-          if constexpr (devB) Ej -= 2.0 * vij.dot(Sj * gW);
-        }
-        if (art) {
-          mat<D> Rpq = mat<D>::Zero();
-          if (Ri) Rpq = *Ri;
-          if (Rj) Rpq += *Rj;
-          const vec<D> RgW = fn * (Rpq * gW);
-          const real w = vij.dot(RgW);
-          F += RgW;
-          E -= w;
-          Ev -= w;
-          if (own) {
-            if (Ri) Ei -= 2.0 * fn * vij.dot(*Ri * gW);
-            if (Rj) Ej -= 2.0 * fn * vij.dot(*Rj * gW);
+        const kernel::pair_value kv{ch.W[c], ch.g[c]};
+        const vec<D> gW = kv.dWdr_over_r * xij;
+        const vec<D> vij = vi - bb.v[j];
+        const real inv_rhobar = 2.0 / (rhoi + bb.rho[j]);
+        const real vgW = vij.dot(gW);
+        real Pi, mu;
+        viscosity(vij.dot(xij), r2, hij, ci, bb.c[j], inv_rhobar, Pi, mu);
+        acc.mu_max = std::max(acc.mu_max, -mu);
+        bj.mu_max = std::max(bj.mu_max, -mu);
+        real mj;
+        if constexpr (hoop) mj = bb.mp[j];
+        else mj = bb.m[j];
+        [[maybe_unused]] real mjw = mj, miw = mi;
+        if constexpr (hoop) {
+          if (weighted) {
+            mjw = bb.m[j] * inv_2pi_ri;
+            miw = ba.m[i] / (2.0 * std::numbers::pi * radius(bb, j));
           }
         }
-      }
-      if (!own) Ei = Ej = E;
-      acc.a += mj * F;
-      bj.a -= mi * F;
-      acc.de += mj * Ei;
-      bj.de += mi * Ej;
-      acc.de_visc += mj * Ev;
-      bj.de_visc += mi * Ev;
-      acc.div += bb.vol[j] * vgW;
-      bj.div += Vi * vgW;
-      // (-v)(-grad W)^T for j: the same outer product. Written out: Eigen's
-      // 2 x 2 update was left as a call in this loop (6% of a 2D step).
-      for (int a = 0; a < D; ++a)
-        for (int b = 0; b < D; ++b) {
-          const real vg = vij[a] * gW[b];
-          if constexpr (devA) acc.L(a, b) -= bb.vol[j] * vg;
-          if constexpr (devB) bj.L(a, b) -= Vi * vg;
+        mat<D> Sj = mat<D>::Zero();
+        if constexpr (devB) Sj = bb.Sr2[j].template topLeftCorner<D, D>();
+        const real fn = art_factor(art, kv.W, hij, inv_Wdp);
+        const mat<D>* Rj = Rb ? Rb + j : nullptr;
+        if (hoop && weighted) {
+          // The two sides carry different weights: each its own terms.
+          add_side<devA, devB>(acc, gW, vij, vgW, Pi, kv.W, inv_rhobar, mj, mjw, weighted, bb.vol[j], pi_r2, bb.pr2[j], Si_r2,
+                               Sj, art, fn, Ri, Rj);
+          add_side<devB, devA>(bj, -gW, -vij, vgW, Pi, kv.W, inv_rhobar, mi, miw, weighted, Vi, bb.pr2[j], pi_r2, Sj, Si_r2,
+                               art, fn, Rj, Ri);
+          continue;
         }
-      if (opt_.xsph > 0.0) {
-        const real c = inv_rhobar * kv.W;
-        acc.xsph -= (mj * c) * vij;
-        bj.xsph += (mi * c) * vij;
+        // Unweighted: add_side's terms for j are those for i with -grad W and
+        // -v_ij, i.e. the same force F and work E per unit mass of the
+        // neighbour, with opposite sign for F: computed once.
+        const real coef = pi_r2 + bb.pr2[j] + Pi;
+        vec<D> F = -coef * gW;
+        // E: the pair work per unit mass of the neighbour for the symmetric
+        // form (the same for both sides); Ei, Ej: each side's own (twice, as
+        // the accumulated de is halved) for energy_form::own_stress, Ei + Ej = 2 E.
+        const bool own = own_energy();
+        real E = coef * vgW;
+        real Ei = (2.0 * pi_r2 + Pi) * vgW, Ej = (2.0 * bb.pr2[j] + Pi) * vgW;
+        real Ev = Pi * vgW;
+        if constexpr (devA || devB) {
+          mat<D> Spq;
+          if constexpr (devA && devB) Spq = Si_r2 + Sj;
+          else if constexpr (devA) Spq = Si_r2;
+          else Spq = Sj;
+          const vec<D> SgW = Spq * gW;
+          F += SgW;
+          E -= vij.dot(SgW);
+          if (own) {
+            if constexpr (devA) Ei -= 2.0 * vij.dot(Si_r2 * gW);
+            if constexpr (devB) Ej -= 2.0 * vij.dot(Sj * gW);
+          }
+          if (art) {
+            mat<D> Rpq = mat<D>::Zero();
+            if (Ri) Rpq = *Ri;
+            if (Rj) Rpq += *Rj;
+            const vec<D> RgW = fn * (Rpq * gW);
+            const real w = vij.dot(RgW);
+            F += RgW;
+            E -= w;
+            Ev -= w;
+            if (own) {
+              if (Ri) Ei -= 2.0 * fn * vij.dot(*Ri * gW);
+              if (Rj) Ej -= 2.0 * fn * vij.dot(*Rj * gW);
+            }
+          }
+        }
+        if (!own) Ei = Ej = E;
+        acc.a += mj * F;
+        bj.a -= mi * F;
+        acc.de += mj * Ei;
+        bj.de += mi * Ej;
+        acc.de_visc += mj * Ev;
+        bj.de_visc += mi * Ev;
+        acc.div += bb.vol[j] * vgW;
+        bj.div += Vi * vgW;
+        // (-v)(-grad W)^T for j: the same outer product. Written out: Eigen's
+        // 2 x 2 update was left as a call in this loop (6% of a 2D step).
+        for (int a = 0; a < D; ++a)
+          for (int b = 0; b < D; ++b) {
+            const real vg = vij[a] * gW[b];
+            if constexpr (devA) acc.L(a, b) -= bb.vol[j] * vg;
+            if constexpr (devB) bj.L(a, b) -= Vi * vg;
+          }
+        if (opt_.xsph > 0.0) {
+          const real cw = inv_rhobar * kv.W;
+          acc.xsph -= (mj * cw) * vij;
+          bj.xsph += (mi * cw) * vij;
+        }
       }
     }
     acc_out = acc;
   }
 
+  // One row's neighbours inside the support, a chunk at a time, for the pair
+  // loops: first their block-local indices, squared distances and h_ij, then
+  // all their kernel values at once (kernel::evaluate_pairs, where the
+  // Gaussian's exp vectorises), then (in the caller) the pair terms. Why
+  // (2026-12-21): with one std::exp call per pair the exp was 18% of a
+  // 1-thread step on the PySPH scene.
+  struct pair_chunk {
+    static constexpr std::size_t capacity = 64;
+    std::array<std::uint32_t, capacity> j;
+    std::array<real, capacity> r2, h, W, g;
+    // Takes neighbours from [it, last) (global indices; lo the block's first)
+    // until the chunk is full or the row ends; keeps those inside the support
+    // of h_ij = (hi + h_j)/2 with r2 > 0, except the block-local index
+    // `skip`, and evaluates the kernel (W, g = (dW/dr)/r) at each; returns
+    // how many it kept and leaves `it` after the last taken.
+    template <class It, class Body>
+    HVI_ALWAYS_INLINE std::size_t load(It& it, It last, std::uint32_t lo, const vec<D>& xi, real hi, const Body& bb,
+                                       std::size_t skip) noexcept {
+      constexpr real support = kernel_type::support;
+      std::size_t n = 0;
+      for (; it != last && n < capacity; ++it) {
+        const std::size_t jj = *it - lo;
+        if (jj == skip) continue;
+        const real rr = (xi - bb.x[jj]).squaredNorm();
+        const real hh = 0.5 * (hi + bb.h[jj]);
+        if (rr >= support * support * hh * hh || rr == 0.0) continue;
+        j[n] = static_cast<std::uint32_t>(jj);
+        r2[n] = rr;
+        h[n] = hh;
+        ++n;
+      }
+      kernel::evaluate_pairs<D, kernel_type>(n, r2.data(), h.data(), W.data(), g.data());
+      return n;
+    }
+  };
+  static constexpr std::size_t no_skip = static_cast<std::size_t>(-1);
+
   sph_options opt_;
+  // 1/W(dp, 1) of the artificial stress (row_of), from opt_, which is fixed after construction.
+  real inv_Wdp_ = 0;
   boundary_type bc_;
   bodies_type bodies_;
   std::vector<std::vector<real>> rho_init_;

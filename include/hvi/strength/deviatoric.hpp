@@ -132,6 +132,35 @@ inline mat3 incremental_rotation(const mat3& W, real dt) noexcept {
   return Q;
 }
 
+/// The objectively rotated stress Q A Q^T, Q = incremental_rotation(W, dt),
+/// of a symmetric A. When the spin is about the 3-axis alone (W(0,2) =
+/// W(1,2) = 0: every 2D planar and axisymmetric velocity gradient, whose
+/// hoop rate is diagonal) Q is a plane rotation [[c, -s, 0], [s, c, 0],
+/// [0, 0, 1]] and the product is written out (about 25 operations instead
+/// of two 3 x 3 products); the result equals the general product to
+/// round-off (tests/test_strength.cpp). Why: the two 3 x 3 products were 3%
+/// of a 1-thread step on the PySPH scene, the whole update 10% (perf,
+/// 2026-12-21).
+inline mat3 rotate_stress(const mat3& A, const mat3& W, real dt) noexcept {
+  if (W(0, 2) == 0.0 && W(1, 2) == 0.0 && W(2, 0) == 0.0 && W(2, 1) == 0.0) {
+    // incremental_rotation with kx = ky = 0: c = 1 - f kz^2, s = f kz, f = 2/(1 + kz^2).
+    const real kz = 0.25 * dt * (W(1, 0) - W(0, 1));
+    const real f = 2.0 / (1.0 + kz * kz);
+    const real c = 1.0 - f * kz * kz, s = f * kz;
+    const real cc = c * c, ss = s * s, cs = c * s;
+    mat3 B;
+    B(0, 0) = cc * A(0, 0) - 2.0 * cs * A(0, 1) + ss * A(1, 1);
+    B(1, 1) = ss * A(0, 0) + 2.0 * cs * A(0, 1) + cc * A(1, 1);
+    B(0, 1) = B(1, 0) = cs * (A(0, 0) - A(1, 1)) + (cc - ss) * A(0, 1);
+    B(0, 2) = B(2, 0) = c * A(0, 2) - s * A(1, 2);
+    B(1, 2) = B(2, 1) = s * A(0, 2) + c * A(1, 2);
+    B(2, 2) = A(2, 2);
+    return B;
+  }
+  const mat3 Q = incremental_rotation(W, dt);
+  return Q * A * Q.transpose();
+}
+
 /// What one deviatoric update returns.
 struct deviatoric_result {
   mat3 S = mat3::Zero();     ///< deviatoric stress at the end of the step [Pa]
@@ -170,8 +199,7 @@ inline deviatoric_result radial_return(const mat3& S_trial, real G, real Y) noex
 inline deviatoric_result update_deviatoric(const mat3& S_n, const mat3& L, real dt, real G, real Y) noexcept {
   const mat3 W = skew(L);
   const mat3 half = (dt * G) * deviator(sym(L));  // (dt/2) * 2G dev(D)
-  const mat3 Q = incremental_rotation(W, dt);
-  mat3 S = Q * (S_n + half) * Q.transpose() + half;
+  mat3 S = rotate_stress(S_n + half, W, dt) + half;
   S = deviator(sym(S));  // remove round-off asymmetry and trace
   return radial_return(S, G, Y);
 }
