@@ -118,6 +118,46 @@ TEST_CASE("rotate_stress: the plane-spin path equals Q A Q^T to round-off, and 3
   CHECK(worst < 1e-14);
 }
 
+TEST_CASE("update_deviatoric: the plane-spin path equals the general steps to round-off, yielding or not",
+          "[strength][deviatoric]") {
+  // For velocity gradients whose spin is about the 3-axis alone (L_02 = L_20,
+  // L_12 = L_21: 2D planar, axisymmetric with its hoop rate, and symmetric
+  // out-of-plane shear), update_deviatoric takes its written-out path; here
+  // against the general steps spelled out (half increment, Hughes-Winget
+  // rotation, half increment, deviator, radial return), with and without
+  // yield.
+  std::mt19937 gen(13);
+  std::normal_distribution<double> nd;
+  const double G = 26e9, dt = 1e-8;
+  double worst_S = 0, worst_p = 0;
+  int yielded = 0;
+  for (int k = 0; k < 2000; ++k) {
+    mat3 L, S_n;
+    for (int i = 0; i < 9; ++i) {
+      L(i / 3, i % 3) = nd(gen) * std::pow(10.0, k % 5 + 3);  // 1e3 to 1e7 1/s
+      S_n(i / 3, i % 3) = nd(gen) * 2e8;
+    }
+    L(2, 0) = L(0, 2);
+    L(2, 1) = L(1, 2);
+    S_n = deviator(sym(S_n));
+    const double Y = k % 2 ? infinite_yield : 3e8;
+    const mat3 half = (dt * G) * deviator(sym(L));
+    const mat3 Q = incremental_rotation(skew(L), dt);
+    const mat3 trial = deviator(sym(mat3(Q * (S_n + half) * Q.transpose() + half)));
+    const auto ref = radial_return(trial, G, Y);
+    const auto got = update_deviatoric(S_n, L, dt, G, Y);
+    yielded += got.yielded;
+    CHECK(got.yielded == ref.yielded);
+    CHECK(got.S == mat3(got.S.transpose()));
+    CHECK(std::abs(got.S.trace()) < 1e-14 * got.S.cwiseAbs().maxCoeff());  // trace-free to round-off
+    worst_S = std::max(worst_S, (got.S - ref.S).cwiseAbs().maxCoeff() / ref.S.cwiseAbs().maxCoeff());
+    worst_p = std::max(worst_p, std::abs(got.deps_p - ref.deps_p));
+  }
+  CHECK(yielded > 200);  // the radial return is exercised
+  CHECK(worst_S < 1e-13);
+  CHECK(worst_p < 1e-16);
+}
+
 TEST_CASE("Steinberg-Guinan: G and Y of Al 2024-T4 against hand values", "[strength][sg]") {
   const auto sg = steinberg_guinan::from("Al2024-T4", al2024_sg());
   // State: p = 10 GPa, eta = rho/rho0 = 1.1, T = 500 K, eps_p = 0.01.

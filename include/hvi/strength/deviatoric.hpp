@@ -132,6 +132,24 @@ inline mat3 incremental_rotation(const mat3& W, real dt) noexcept {
   return Q;
 }
 
+/// Q A Q^T for the plane rotation of incremental_rotation with kx = ky = 0
+/// and the given kz = dt/2 * (axial spin about the 3-axis): c = 1 - f kz^2,
+/// s = f kz, f = 2/(1 + kz^2). Reads A's upper triangle (A symmetric);
+/// returns an exactly symmetric matrix.
+inline mat3 rotate_stress_plane(const mat3& A, real kz) noexcept {
+  const real f = 2.0 / (1.0 + kz * kz);
+  const real c = 1.0 - f * kz * kz, s = f * kz;
+  const real cc = c * c, ss = s * s, cs = c * s;
+  mat3 B;
+  B(0, 0) = cc * A(0, 0) - 2.0 * cs * A(0, 1) + ss * A(1, 1);
+  B(1, 1) = ss * A(0, 0) + 2.0 * cs * A(0, 1) + cc * A(1, 1);
+  B(0, 1) = B(1, 0) = cs * (A(0, 0) - A(1, 1)) + (cc - ss) * A(0, 1);
+  B(0, 2) = B(2, 0) = c * A(0, 2) - s * A(1, 2);
+  B(1, 2) = B(2, 1) = s * A(0, 2) + c * A(1, 2);
+  B(2, 2) = A(2, 2);
+  return B;
+}
+
 /// The objectively rotated stress Q A Q^T, Q = incremental_rotation(W, dt),
 /// of a symmetric A. When the spin is about the 3-axis alone (W(0,2) =
 /// W(1,2) = 0: every 2D planar and axisymmetric velocity gradient, whose
@@ -142,21 +160,8 @@ inline mat3 incremental_rotation(const mat3& W, real dt) noexcept {
 /// of a 1-thread step on the PySPH scene, the whole update 10% (perf,
 /// 2026-12-21).
 inline mat3 rotate_stress(const mat3& A, const mat3& W, real dt) noexcept {
-  if (W(0, 2) == 0.0 && W(1, 2) == 0.0 && W(2, 0) == 0.0 && W(2, 1) == 0.0) {
-    // incremental_rotation with kx = ky = 0: c = 1 - f kz^2, s = f kz, f = 2/(1 + kz^2).
-    const real kz = 0.25 * dt * (W(1, 0) - W(0, 1));
-    const real f = 2.0 / (1.0 + kz * kz);
-    const real c = 1.0 - f * kz * kz, s = f * kz;
-    const real cc = c * c, ss = s * s, cs = c * s;
-    mat3 B;
-    B(0, 0) = cc * A(0, 0) - 2.0 * cs * A(0, 1) + ss * A(1, 1);
-    B(1, 1) = ss * A(0, 0) + 2.0 * cs * A(0, 1) + cc * A(1, 1);
-    B(0, 1) = B(1, 0) = cs * (A(0, 0) - A(1, 1)) + (cc - ss) * A(0, 1);
-    B(0, 2) = B(2, 0) = c * A(0, 2) - s * A(1, 2);
-    B(1, 2) = B(2, 1) = s * A(0, 2) + c * A(1, 2);
-    B(2, 2) = A(2, 2);
-    return B;
-  }
+  if (W(0, 2) == 0.0 && W(1, 2) == 0.0 && W(2, 0) == 0.0 && W(2, 1) == 0.0)
+    return rotate_stress_plane(A, 0.25 * dt * (W(1, 0) - W(0, 1)));
   const mat3 Q = incremental_rotation(W, dt);
   return Q * A * Q.transpose();
 }
@@ -197,6 +202,24 @@ inline deviatoric_result radial_return(const mat3& S_trial, real G, real Y) noex
 /// `Y` [Pa] (+inf for an elastic material). Preconditions: dt >= 0, G >= 0,
 /// Y >= 0 (or +inf), S_n symmetric and trace-free.
 inline deviatoric_result update_deviatoric(const mat3& S_n, const mat3& L, real dt, real G, real Y) noexcept {
+  if (L(0, 2) == L(2, 0) && L(1, 2) == L(2, 1)) {
+    // Spin about the 3-axis only (every 2D planar and axisymmetric L): the
+    // same steps on the symmetric entries alone, with the plane rotation
+    // (rotate_stress_plane), which keeps S exactly symmetric. Equal to the
+    // general path to round-off (tests/test_strength.cpp). Why: this update
+    // was 12% of a 1-thread step on the PySPH scene (perf, 2026-12-21).
+    const real k = dt * G, tr3 = (L(0, 0) + L(1, 1) + L(2, 2)) / 3.0;
+    mat3 half;  // (dt/2) 2G dev(D)
+    half(0, 0) = k * (L(0, 0) - tr3);
+    half(1, 1) = k * (L(1, 1) - tr3);
+    half(2, 2) = k * (L(2, 2) - tr3);
+    half(0, 1) = half(1, 0) = k * 0.5 * (L(0, 1) + L(1, 0));
+    half(0, 2) = half(2, 0) = k * L(0, 2);
+    half(1, 2) = half(2, 1) = k * L(1, 2);
+    mat3 S = rotate_stress_plane(S_n + half, 0.25 * dt * (L(1, 0) - L(0, 1))) + half;
+    S.diagonal().array() -= S.trace() / 3.0;
+    return radial_return(S, G, Y);
+  }
   const mat3 W = skew(L);
   const mat3 half = (dt * G) * deviator(sym(L));  // (dt/2) * 2G dev(D)
   mat3 S = rotate_stress(S_n + half, W, dt) + half;
