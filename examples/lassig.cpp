@@ -139,6 +139,7 @@ struct options {
   std::string axisymmetric_form = "conservative", energy_form = "symmetric";
   std::string pair_loop = "gather";
   std::string integrator = "midpoint";  ///< hvi::sph_options::integrator
+  double cfl = hvi::sph_options{}.cfl;  ///< hvi::sph_options::cfl (for time-step convergence checks)
   std::vector<std::string> sets;
   // Run control and output (from the command line, also on restart).
   std::string csv;
@@ -155,6 +156,7 @@ struct options {
       << " axisymmetric_form=" << axisymmetric_form << " energy_form=" << energy_form << " pair_loop=" << pair_loop
       << " impactor_strength_scale=" << impactor_strength_scale << " energy_correction=" << (energy_correction ? 1 : 0);
     if (integrator != "midpoint") s << " integrator=" << integrator;  // files of the midpoint rule keep their first line
+    if (cfl != hvi::sph_options{}.cfl) s << " cfl=" << cfl;               // likewise those at the default CFL factor
     for (const auto& kv : sets) s << " set=" << kv;
     s << "\n";
     return s.str();
@@ -179,6 +181,7 @@ struct options {
                                        else if (k == "energy_form") energy_form = v;
                                        else if (k == "pair_loop") pair_loop = v;
                                        else if (k == "integrator") integrator = v;
+                                       else if (k == "cfl") cfl = std::stod(v);
                                        else if (k == "impactor_strength_scale") impactor_strength_scale = std::stod(v);
                                        else if (k == "set") sets.push_back(v);
                                        else return false;
@@ -278,6 +281,7 @@ int run(const Target& target_mat, const options& o, const hvi::io::json_object& 
   so.energy_correction = o.energy_correction;
   so.pairs = hvi_examples::pair_loop_of(o.pair_loop);
   so.integrator = o.integrator == "leapfrog" ? time_integrator::leapfrog : time_integrator::midpoint;
+  so.cfl = o.cfl;
   solver<policies<geometry::axisymmetric, kernel::cubic_bspline, boundary::fixed_velocity>, I, Target> s(
       so, std::move(imp), std::move(tgt), bc);
   const double t_end = o.end_time_us * 1e-6, t_min = 2.0 * T / o.velocity;
@@ -348,7 +352,7 @@ int run(const Target& target_mat, const options& o, const hvi::io::json_object& 
   j.set("model", o.model).set("axisymmetric_form", o.axisymmetric_form).set("energy_form", o.energy_form);
   j.set("energy_correction", o.energy_correction);
   j.set("pair_loop", o.pair_loop);
-  j.set("integrator", o.integrator);
+  j.set("integrator", o.integrator).set("cfl", o.cfl);
   j.set("velocity_mps", o.velocity).set("thickness_mm", o.thickness_mm);
   j.set("settings", settings).set("impactor_strength_scale", o.impactor_strength_scale);
   j.set("radius_mm", o.radius_mm).set("h_mm", o.h_mm).set("time_us", s.time() * 1e6).set("stationary", stationary);
@@ -410,6 +414,10 @@ int main(int argc, char** argv) {
                  "midpoint (default: two rate evaluations per step) or leapfrog (one per step at the same CFL "
                  "step; hvi::time_integrator)")
       ->capture_default_str();
+  app.add_option("--cfl", o.cfl,
+                 "CFL safety factor of the time step, 0.001-1 (hvi::sph_options::cfl; a smaller one checks that a "
+                 "result is converged in dt)")
+      ->capture_default_str();
   app.add_option("--impactor-strength-scale", o.impactor_strength_scale,
                  "factor on the Al 1100-O impactor's yield (Y0, Ymax, Y_p; sensitivity to its unverified "
                  "Steinberg-Guinan hardening constants), 0.1-10")
@@ -429,6 +437,7 @@ int main(int argc, char** argv) {
     hvi::require_in("", "end-time", o.end_time_us, 0.1, 1000.0);
     hvi::require_in("", "max-velocity-factor", o.max_velocity_factor, 1.0, 100.0);
     hvi::require_in("", "impactor-strength-scale", o.impactor_strength_scale, 0.1, 10.0);
+    hvi::require_in("", "cfl", o.cfl, 1e-3, 1.0);
     hvi_examples::require_one_of("axisymmetric-form", o.axisymmetric_form, {"area-mass", "conservative"});
     hvi_examples::energy_form_of(o.energy_form);  // checks the name
     hvi_examples::require_one_of("pair-loop", o.pair_loop, {"gather", "symmetric"});

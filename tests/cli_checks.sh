@@ -220,6 +220,7 @@ fi
 expect_exit 1 "pair-loop" "$bin/pysph_impact" --pair-loop both
 expect_exit 1 "integrator" "$bin/pysph_impact" --integrator euler
 expect_exit 1 "integrator" "$bin/lassig" --model DM2 --velocity 3100 --integrator euler
+expect_exit 1 "parameter cfl" "$bin/lassig" --model DM2 --velocity 3100 --cfl 0
 expect_exit 1 "parameter restart" "$bin/flyer_plate" --restart "$tmp/IA"
 expect_exit 1 "parameter restart" "$bin/ifpi" --restart "$tmp/FA"
 expect_exit 1 "parameter restart" "$bin/pysph_impact" --restart "$tmp/IA"
