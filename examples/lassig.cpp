@@ -165,6 +165,9 @@ struct options {
   /// (its --set items replace those of the command line).
   void read_scene() {
     sets.clear();
+    // Written only when not the default (scene_line), so absent means the default, whatever the command line says.
+    integrator = "midpoint";
+    cfl = hvi::sph_options{}.cfl;
     hvi_examples::read_restart_scene(ck.restart, "hvi-lassig-checkpoint", "a lassig restart file",
                                      [&](const std::string& k, const std::string& v) {
                                        if (k == "model") model = v;

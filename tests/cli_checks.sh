@@ -128,11 +128,12 @@ if cmp -s "$tmp/A" "$tmp/B" && ! cmp -s "$tmp/A" "$tmp/D/checkpoint_00000100.bin
 else
   echo "FAIL: restarted whipple_shield state differs from the uninterrupted run"; fail=$((fail + 1))
 fi
-# And for lassig (DM2 target, restarted after the convergence checks began, card override kept).
+# And for lassig (DM2 target, restarted after the convergence checks began, card override kept;
+# the restart's --cfl is ignored: the scene, CFL factor included, is the file's).
 la="--model DM2 --h 0.4 --radius 10 --thickness 5 --set yield_stress_Pa=2e8"
 "$bin/lassig" $la --end-step 2000 --final-state "$tmp/LA" --quiet >/dev/null
 "$bin/lassig" $la --end-step 1000 --checkpoint-every 1000 --checkpoint-dir "$tmp/LD" --quiet >/dev/null
-"$bin/lassig" --restart "$tmp/LD/checkpoint_00001000.bin" --end-step 2000 --final-state "$tmp/LB" --quiet >/dev/null
+"$bin/lassig" --restart "$tmp/LD/checkpoint_00001000.bin" --cfl 0.2 --end-step 2000 --final-state "$tmp/LB" --quiet >/dev/null
 if cmp -s "$tmp/LA" "$tmp/LB" && ! cmp -s "$tmp/LA" "$tmp/LD/checkpoint_00001000.bin"; then
   pass=$((pass + 1))
 else

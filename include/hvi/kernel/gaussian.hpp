@@ -14,7 +14,7 @@ namespace hvi::kernel {
 /// Gaussian kernel \f$\exp(-q^2)\f$, q = r/h, truncated at q = 3 and
 /// renormalised exactly for the truncation.
 ///
-/// Its exponential is hvi::detail::exp_inline (within 2 ulp of std::exp,
+/// Its exponential is hvi::detail::exp_inline (within 1.5 eps of std::exp,
 /// core/exp.hpp), in W, dWdr and the pair loop's batched `pairs` alike.
 ///
 /// The untruncated kernel (Gingold & Monaghan 1977; Monaghan 1992, ARA&A 30,
