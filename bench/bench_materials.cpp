@@ -294,7 +294,7 @@ void BM_composite(benchmark::State& bs) {
   bs.counters["damaged_fraction"] = static_cast<double>(failed) / n_states;
   // Cutting-plane iterations per yielding state (the return mapping's cost).
   bs.counters["iterations_per_yield"] = yielded ? static_cast<double>(iterations) / static_cast<double>(yielded) : 0.0;
-  // States whose cutting plane did not converge and took the bisection fallback.
+  // States whose cutting plane did not converge and took the fallback (regula falsi onto the surface).
   bs.counters["fallback_fraction"] = static_cast<double>(unconverged) / n_states;
 }
 BENCHMARK(BM_composite<cards::dm0>)->Name("BM_composite/DM0");

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <string>
 
 #include "hvi/material/cards/composites.hpp"
@@ -580,6 +581,70 @@ TEST_CASE("composites: a return mapping that cannot converge falls back onto the
   INFO("largest epsbar_p increment " << worst << ", fallback steps " << not_converged);
   CHECK(not_converged > 0);  // the case exercises the fallback
   CHECK(worst < 0.01);
+}
+
+TEST_CASE("composites: the fallback return finds the largest deviator scale on the surface, as bisection does",
+          "[composites][strength]") {
+  // fallback_return scales the trial deviator by the largest a in [0, 1]
+  // with F(mean + a dev) <= 0 by the Illinois regula falsi (60 bisection
+  // steps before 2026-12-22). Against a 200-step bisection over random trial
+  // states in every pressure mode the default card can take: the scale
+  // agrees within 1e-9 and the returned stress is inside the surface by at
+  // most 1e-12 k (the stopping rule).
+  const auto dm1 = cards::dm1();
+  const auto& C = dm1.coupling.stiffness();
+  std::mt19937_64 rng(4242);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int checked = 0, at_zero = 0;
+  double worst_a = 0, worst_inside = 0;
+  for (const auto mode : {strength::pressure_mode::confinement, strength::pressure_mode::tension_only,
+                          strength::pressure_mode::deviator, strength::pressure_mode::total}) {
+    auto par = dm1.strength.parameters();
+    par.mode = mode;
+    const auto chen = strength::chen_yield::from("test", par);
+    for (int t = 0; t < 600; ++t) {
+      voigt::vector trial;
+      for (int i = 0; i < 6; ++i) trial(i) = 3e8 * u(rng);
+      const double epsbar = 0.05 * (u(rng) + 1.0);
+      const double k = chen.flow_stress(epsbar);
+      if (!(chen.effective_stress(trial) > k)) continue;
+      strength::return_result r;
+      chen.fallback_return(trial, C, epsbar, chen, r);
+      const double m = (trial(0) + trial(1) + trial(2)) / 3.0;
+      auto at = [&](double a) {
+        voigt::vector x = a * trial;
+        for (int d = 0; d < 3; ++d) x(d) += (1.0 - a) * m;
+        return x;
+      };
+      double lo = 0, hi = 1;
+      if (chen.effective_stress(at(0.0)) >= k) {
+        hi = 0;
+      } else {
+        for (int it = 0; it < 200; ++it) (chen.effective_stress(at(0.5 * (lo + hi))) > k ? hi : lo) = 0.5 * (lo + hi);
+      }
+      // The scale of the returned stress from its shear part (or normal
+      // deviator where the shears vanish).
+      int j = 3;
+      for (int i = 0; i < 6; ++i)
+        if (std::abs(trial(i) - (i < 3 ? m : 0.0)) > std::abs(trial(j) - (j < 3 ? m : 0.0))) j = i;
+      const double a = (r.stress(j) - (j < 3 ? m : 0.0)) / (trial(j) - (j < 3 ? m : 0.0));
+      worst_a = std::max(worst_a, std::abs(a - lo));
+      const double F = chen.effective_stress(r.stress) - k;
+      if (hi == 0) {
+        ++at_zero;
+      } else {
+        CHECK(F <= 0.0);
+        worst_inside = std::max(worst_inside, -F / k);
+      }
+      CHECK(r.deps_p.allFinite());
+      ++checked;
+    }
+  }
+  INFO(checked << " trial states (" << at_zero << " with the mean outside), largest |a - a_bisection| " << worst_a
+               << ", deepest inside the surface " << worst_inside << " k");
+  CHECK(checked > 1000);
+  CHECK(worst_a < 1e-9);
+  CHECK(worst_inside <= 1e-12);
 }
 
 TEST_CASE("composites: dp/de at fixed density equals the difference of two EOS evaluations", "[composites][eos]") {

@@ -40,11 +40,16 @@ inline voigt::vector voigt_unit() noexcept {
   return d;
 }
 
+/// 1/3 as a double: the means below multiply by it. A division by 3 has the
+/// latency of a square root and sits on the return mapping's iteration
+/// chain (bench/README.md); the product differs from it by at most 1 ulp.
+inline constexpr real one_third = 1.0 / 3.0;
+
 /// The deviatoric part of a Voigt strain (normal part made trace-free,
 /// shears unchanged).
 inline voigt::vector strain_deviator(const voigt::vector& e) noexcept {
   voigt::vector r = e;
-  const real m = (e(0) + e(1) + e(2)) / 3.0;
+  const real m = (e(0) + e(1) + e(2)) * one_third;
   r(0) -= m;
   r(1) -= m;
   r(2) -= m;
@@ -52,7 +57,7 @@ inline voigt::vector strain_deviator(const voigt::vector& e) noexcept {
 }
 
 /// Mean pressure -tr(sigma)/3 of a Voigt stress (compression positive).
-inline real pressure_of(const voigt::vector& s) noexcept { return -(s(0) + s(1) + s(2)) / 3.0; }
+inline real pressure_of(const voigt::vector& s) noexcept { return -(s(0) + s(1) + s(2)) * one_third; }
 
 /// Anderson's orthotropic EOS coupling around an equation of state `Eos`
 /// (mie_gruneisen or polynomial). Construct with `from(...)`.

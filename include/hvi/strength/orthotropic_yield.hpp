@@ -99,16 +99,31 @@ class quadratic_yield {
 
   /// The stress the criterion sees, sigma + w(p) I.
   voigt::vector seen(const voigt::vector& s) const noexcept {
-    const real p = eos::pressure_of(s);
-    real w = 0.0;
-    if (mode_ == pressure_mode::tension_only) w = p > 0.0 ? p : 0.0;
-    if (mode_ == pressure_mode::deviator) w = p;
-    if (mode_ == pressure_mode::confinement) w = -std::min(0.0, std::max({s(0), s(1), s(2)}));
     voigt::vector y = s;
+    const real w = shift(s);
     y(0) += w;
     y(1) += w;
     y(2) += w;
     return y;
+  }
+  /// The isotropic shift w(p) of `seen` (file comment). The mean pressure
+  /// is formed only by the modes that use it: the confinement mode, the
+  /// default, needs none (the return mapping evaluates this at every
+  /// iterate).
+  real shift(const voigt::vector& s) const noexcept {
+    switch (mode_) {
+      case pressure_mode::tension_only: {
+        const real p = eos::pressure_of(s);
+        return p > 0.0 ? p : 0.0;
+      }
+      case pressure_mode::deviator:
+        return eos::pressure_of(s);
+      case pressure_mode::confinement:
+        return -std::min(0.0, std::max(std::max(s(0), s(1)), s(2)));
+      case pressure_mode::total:
+        break;
+    }
+    return 0.0;
   }
   /// Effective stress sigma_bar = sqrt(3/2 sigma_y^T A sigma_y) of a stress.
   real effective_stress(const voigt::vector& s) const noexcept {
@@ -127,18 +142,44 @@ class quadratic_yield {
   /// every iterate; computing them apart repeated the work: a fifth of a DM1
   /// update, bench/README.md).
   real effective_and_gradient(const voigt::vector& s, voigt::vector& g) const noexcept {
-    const voigt::vector y = seen(s);
-    const voigt::vector Ay = voigt::orthotropic_times(A_, y);
-    const real sb = std::sqrt(1.5 * std::max(y.dot(Ay), 0.0));
+    real inv;
+    return effective_and_gradient(s, g, inv);
+  }
+  /// As above, and 1/sigma_bar in `inv` (0 at sigma_bar = 0): the return
+  /// mapping divides by sigma_bar again, and the reciprocal formed once
+  /// takes a division off its iteration chain.
+  real effective_and_gradient(const voigt::vector& s, voigt::vector& g, real& inv) const noexcept {
+    // Written in scalars: the Eigen temporaries for y and A y went through
+    // the stack as single doubles read back as pairs, a store-forwarding
+    // stall on the return mapping's iteration chain (perf annotate: the
+    // loads after those stores held most of this function's samples).
+    const real w = shift(s);
+    const real y0 = s(0) + w, y1 = s(1) + w, y2 = s(2) + w;
+    const voigt::matrix& A = A_;
+    const real a0 = A(0, 0) * y0 + A(0, 1) * y1 + A(0, 2) * y2;
+    const real a1 = A(1, 0) * y0 + A(1, 1) * y1 + A(1, 2) * y2;
+    const real a2 = A(2, 0) * y0 + A(2, 1) * y1 + A(2, 2) * y2;
+    const real a3 = A(3, 3) * s(3), a4 = A(4, 4) * s(4), a5 = A(5, 5) * s(5);
+    const real q = y0 * a0 + y1 * a1 + y2 * a2 + s(3) * a3 + s(4) * a4 + s(5) * a5;
+    const real x = 1.5 * std::max(q, 0.0);
+    const real sb = std::sqrt(x);
     if (!(sb > 0.0)) {
       g.setZero();
+      inv = 0.0;
       return sb;
     }
-    g = (1.5 / sb) * Ay;
-    const real p = eos::pressure_of(s);
-    const bool dev = mode_ == pressure_mode::deviator || (mode_ == pressure_mode::tension_only && p > 0.0);
+    inv = sb * (1.0 / x);  // 1/sb, the division beside the root, not after it (within 2 ulp)
+    const real c = 1.5 * inv;
+    g(0) = c * a0;
+    g(1) = c * a1;
+    g(2) = c * a2;
+    g(3) = c * a3;
+    g(4) = c * a4;
+    g(5) = c * a5;
+    bool dev = mode_ == pressure_mode::deviator;
+    if (mode_ == pressure_mode::tension_only) dev = eos::pressure_of(s) > 0.0;
     if (dev) {  // d sigma_y / d sigma = I - d d^T / 3 on the normal part
-      const real m = (g(0) + g(1) + g(2)) / 3.0;
+      const real m = (g(0) + g(1) + g(2)) * eos::one_third;
       g(0) -= m;
       g(1) -= m;
       g(2) -= m;
@@ -156,7 +197,8 @@ class quadratic_yield {
   /// The return mapping of the file comment for a trial stress `trial`,
   /// stiffness `C` and a hardening law `k(epsbar)`, `H(epsbar)` given by
   /// `curve` (anything with `flow_stress(e)`, `hardening(e)` and, as this
-  /// class has them, `effective_stress(s)` and `effective_and_gradient(s, g)`:
+  /// class has them, `effective_stress(s)` and `effective_and_gradient(s, g,
+  /// inv)`:
   /// a derived criterion may shadow those with cheaper equivalent forms), from
   /// the start-of-step effective plastic strain `epsbar`. C must have the
   /// orthotropic pattern of `voigt::orthotropic_times` (a material-frame
@@ -171,29 +213,44 @@ class quadratic_yield {
     // first iterate reuses them (computing the effective stress alone first
     // repeated the quadratic form for every yielding state).
     voigt::vector g;
-    real sb = curve.effective_and_gradient(trial, g);
+    real inv_sb;
+    real sb = curve.effective_and_gradient(trial, g, inv_sb);
     r.sigma_bar_trial = sb;
     real eb = epsbar;
     real k = curve.flow_stress(eb);
     if (!(sb > k)) return r;
     r.yielded = true;
     r.converged = false;
+    // The iteration in scalars (as effective_and_gradient, and for the same
+    // store-forwarding reason): n = P g, C n, and the updates written out.
+    const real Cmax = C.diagonal().maxCoeff();
     for (int it = 0; it < 100; ++it) {
-      if (it > 0) sb = curve.effective_and_gradient(r.stress, g);
+      if (it > 0) sb = curve.effective_and_gradient(r.stress, g, inv_sb);
       k = curve.flow_stress(eb);
       const real F = sb - k;
       if (F <= 1e-10 * std::max(k, 1.0)) {
         r.converged = true;
         break;
       }
-      const voigt::vector n = eos::strain_deviator(g);
-      const voigt::vector Cn = voigt::orthotropic_times(C, n);
-      const real sn = std::max(r.stress.dot(n), 0.0) / sb;  // d epsbar / d lambda
-      const real denom = g.dot(Cn) + curve.hardening(eb) * sn;
-      if (!(denom > 1e-12 * g.squaredNorm() * C.diagonal().maxCoeff())) break;  // flow cannot reduce F
+      const real gm = (g(0) + g(1) + g(2)) * eos::one_third;
+      const real n[6] = {g(0) - gm, g(1) - gm, g(2) - gm, g(3), g(4), g(5)};
+      real Cn[6];
+      for (int i = 0; i < 3; ++i) Cn[i] = C(i, 0) * n[0] + C(i, 1) * n[1] + C(i, 2) * n[2];
+      for (int i = 3; i < 6; ++i) Cn[i] = C(i, i) * n[i];
+      real sdn = 0.0, gCn = 0.0, gg = 0.0;
+      for (int i = 0; i < 6; ++i) {
+        sdn += r.stress(i) * n[i];
+        gCn += g(i) * Cn[i];
+        gg += g(i) * g(i);
+      }
+      const real sn = std::max(sdn, 0.0) * inv_sb;  // d epsbar / d lambda
+      const real denom = gCn + curve.hardening(eb) * sn;
+      if (!(denom > 1e-12 * gg * Cmax)) break;  // flow cannot reduce F
       const real dl = F / denom;
-      r.stress -= dl * Cn;
-      r.deps_p += dl * n;
+      for (int i = 0; i < 6; ++i) {
+        r.stress(i) -= dl * Cn[i];
+        r.deps_p(i) += dl * n[i];
+      }
       const real de = dl * sn;
       eb += de;
       r.depsbar_p += de;
@@ -206,7 +263,7 @@ class quadratic_yield {
 
   /// The fallback when the cutting plane cannot reach the surface (see the
   /// file comment): the trial deviator is scaled by the largest a in [0, 1]
-  /// with F(mean + a dev) <= 0 (bisection; a = 0 when even the mean stress
+  /// with F(mean + a dev) <= 0 (Illinois regula falsi; a = 0 when even the mean stress
   /// alone lies outside, which only the failure model can then relieve), and
   /// the removed stress is plastic strain, C^-1 (trial - stress). Reported as
   /// not converged. Before it, a DM1 point in through-thickness tension left
@@ -223,17 +280,39 @@ class quadratic_yield {
       for (int d = 0; d < 3; ++d) x(d) += (1.0 - a) * m;
       return x;
     };
-    real lo = 0.0, hi = 1.0;
-    if (curve.effective_stress(at(0.0)) >= k) {
-      hi = 0.0;
-    } else {
-      for (int it = 0; it < 60; ++it) {
-        const real mid = 0.5 * (lo + hi);
-        (curve.effective_stress(at(mid)) > k ? hi : lo) = mid;
+    // The largest a with F(a) = sigma_bar(at(a)) - k <= 0, bracketed by lo
+    // (F <= 0) and hi (F > 0), by the Illinois regula falsi: it ends when
+    // F(lo) is within 1e-12 k of the surface or the bracket is below 1e-15.
+    // Before 2026-12-22 this was 60 bisection steps; the Illinois steps
+    // reach the same a in about 8 evaluations (the fallback was 5% of a DM1
+    // update at 1% of its states, bench/README.md).
+    real a = 0.0;
+    const real f0 = curve.effective_stress(at(0.0)) - k;
+    if (f0 < 0.0) {
+      // flo and fhi are the Illinois weights; F_lo is F(lo) itself.
+      real lo = 0.0, flo = f0, F_lo = f0, hi = 1.0, fhi = curve.effective_stress(trial) - k;
+      if (!(fhi > 0.0)) {
+        lo = 1.0;
+      } else {
+        int side = 0;
+        for (int it = 0; it < 100 && hi - lo > 1e-15 && F_lo < -1e-12 * k; ++it) {
+          real x = (lo * fhi - hi * flo) / (fhi - flo);
+          if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
+          const real fx = curve.effective_stress(at(x)) - k;
+          if (fx > 0.0) {
+            hi = x, fhi = fx;
+            if (side == 1) flo *= 0.5;
+            side = 1;
+          } else {
+            lo = x, flo = fx, F_lo = fx;
+            if (side == -1) fhi *= 0.5;
+            side = -1;
+          }
+        }
       }
-      hi = lo;
+      a = lo;
     }
-    r.stress = at(hi);
+    r.stress = at(a);
     r.deps_p = eos::strain_deviator(C.ldlt().solve(trial - r.stress));
     const real sb = std::max(curve.effective_stress(r.stress), 1e-30);
     r.depsbar_p = std::max(r.stress.dot(r.deps_p), 0.0) / sb;
@@ -451,14 +530,21 @@ class orthotropic_von_mises : public quadratic_yield {
   }
   /// Both at once, as `quadratic_yield::effective_and_gradient`.
   real effective_and_gradient(const voigt::vector& s, voigt::vector& g) const noexcept {
+    real inv;
+    return effective_and_gradient(s, g, inv);
+  }
+  /// Both at once and 1/sigma_bar in `inv`, as the quadratic_yield form.
+  real effective_and_gradient(const voigt::vector& s, voigt::vector& g, real& inv) const noexcept {
     const real sb = std::sqrt(1.5 * std::max(quad(s), 0.0));
     if (!(sb > 0.0)) {
       g.setZero();
+      inv = 0.0;
       return sb;
     }
-    const real k = 1.5 / sb;
+    inv = 1.0 / sb;
+    const real k = 1.5 * inv;
     if (vm_ == von_mises_mode::deviator) {
-      const real m = (s(0) + s(1) + s(2)) / 3.0;
+      const real m = (s(0) + s(1) + s(2)) * eos::one_third;
       for (int i = 0; i < 3; ++i) g(i) = k * (s(i) - m);  // (A s)_i = 2/3 s_i - 1/3 (s_j + s_k)
     } else {
       g(0) = g(1) = g(2) = 0.0;
@@ -494,7 +580,7 @@ class orthotropic_von_mises : public quadratic_yield {
   real quad(const voigt::vector& s) const noexcept {
     real f = 2.0 * (s(3) * s(3) + s(4) * s(4) + s(5) * s(5));
     if (vm_ == von_mises_mode::deviator) {
-      const real m = (s(0) + s(1) + s(2)) / 3.0;
+      const real m = (s(0) + s(1) + s(2)) * eos::one_third;
       const real d0 = s(0) - m, d1 = s(1) - m, d2 = s(2) - m;
       f += d0 * d0 + d1 * d1 + d2 * d2;  // the normal block of A: sum of the squared deviators
     }
