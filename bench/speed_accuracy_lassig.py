@@ -18,6 +18,15 @@ experiment. A run that does not perforate has v_res = 0: error 100% at
     /usr/bin/python3 bench/speed_accuracy_lassig.py [--exe build/examples/lassig]
         [--h 0.5 0.35 0.25] [--radius 20] [--end-time 40] [--out bench/speed_accuracy_lassig]
     /usr/bin/python3 bench/speed_accuracy_lassig.py --from-csv   # redraw only
+    /usr/bin/python3 bench/speed_accuracy_lassig.py --from-csv --import-json RUN.json ...
+        # add runs made elsewhere (lassig --json output, or a run record of
+        # tests/validation/lassig_report.py with the output under "result"),
+        # e.g. the h = 0.15 mm runs that take an hour each
+
+--extra-arg=ARG (repeatable) passes ARG to every lassig run; the CSV's
+`lassig_flags` column records the flags beyond those above, so points made
+with different numerics (for example the erosion threshold --dt-min) are told
+apart in the chart's labels.
 
 writes OUT.csv (case, v0_mps, h_mm, radius_mm, particles, steps, wall_s,
 measured_mps, experiment_mps, error, perforated, ...) and OUT.png. lassig's
@@ -56,30 +65,64 @@ def main():
     ap.add_argument("--experiments", default=EXPERIMENTS)
     ap.add_argument("--out", default="bench/speed_accuracy_lassig")
     ap.add_argument("--from-csv", action="store_true", help="redraw OUT.png from OUT.csv without running")
+    ap.add_argument("--extra-arg", action="append", default=[], help="pass this argument to every lassig run")
+    ap.add_argument("--import-json", nargs="+", default=[], help="add the rows of these lassig JSON outputs")
+    ap.add_argument("--import-threads", type=int, default=1, help="OpenMP threads the imported runs used")
     a = ap.parse_args()
+    exp = experiments(a.experiments)
+    rows = []
     if a.from_csv:
         with open(a.out + ".csv") as f:
             rows = list(csv.DictReader(f))
+        for r in rows:
+            for k, dflt in (("lassig_flags", ""), ("threads", "2")):  # columns added 2026-12-22
+                if r.get(k) is None:
+                    r[k] = dflt
+    for path in a.import_json:
+        with open(path) as f:
+            d = json.load(f)
+        flags = ""
+        if "result" in d:  # a run record of tests/validation/lassig_report.py
+            cmd = d.get("command", [])
+            flags = " ".join(x for x in cmd if x.startswith("--dt-min") or x.startswith("--freeze") or
+                             x.startswith("--cfl") or x.startswith("--integrator"))
+            d = d["result"]
+        flags = d.get("lassig_flags", flags)
+        for v0, key in CASES:
+            if abs(float(d["velocity_mps"]) - v0) < 1e-9 and d.get("model") == "DM2":
+                rows = [r for r in rows if not (abs(float(r["v0_mps"]) - v0) < 1e-9 and
+                                                abs(float(r["h_mm"]) - float(d["h_mm"])) < 1e-9 and
+                                                r.get("lassig_flags", "") == flags)]
+                rows.append(row(d, v0, key, exp[v0], float(d.get("radius_mm", a.radius)), float("nan"), flags,
+                                a.import_threads))
+    if a.from_csv or a.import_json:
+        if a.import_json:
+            write(rows, a.out + ".csv")
         draw(rows, a)
         return
-    exp = experiments(a.experiments)
-    rows = []
+    flags = " ".join(a.extra_arg)
+    threads = int(os.environ.get("OMP_NUM_THREADS", os.cpu_count() or 1))
     for v0, key in CASES:
         for h in sorted(a.h, reverse=True):
             cmd = [a.exe, "--model", "DM2", "--velocity", str(v0), "--h", str(h), "--radius", str(a.radius),
-                   "--end-time", str(a.end_time), "--pair-loop", a.pair_loop, "--json", "--quiet"]
+                   "--end-time", str(a.end_time), "--pair-loop", a.pair_loop, "--json", "--quiet"] + a.extra_arg
             print("running", " ".join(cmd), file=sys.stderr, flush=True)
             d = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
-            ref = exp[v0]
-            rows.append(dict(case=key, v0_mps=v0, h_mm=h, radius_mm=a.radius, end_time_us=a.end_time, time_us=d["time_us"],
-                             stationary=str(d["stationary"]).lower(), particles=d["particles"], steps=d["steps"],
-                             wall_s=d["wall_s"], measured_mps=d[key], experiment_mps=ref,
-                             error=abs(d[key] - ref) / ref, perforated=str(d["perforated"]).lower(),
-                             capped_kinetic_energy_J=d["capped_kinetic_energy_J"]))
+            rows.append(row(d, v0, key, exp[v0], a.radius, a.end_time, flags, threads))
             print("  %s = %.0f m/s (experiment %.0f), %d particles, %d steps, %.1f s" %
-                  (key, d[key], ref, d["particles"], d["steps"], d["wall_s"]), file=sys.stderr, flush=True)
+                  (key, d[key], exp[v0], d["particles"], d["steps"], d["wall_s"]), file=sys.stderr, flush=True)
             write(rows, a.out + ".csv")
     draw(rows, a)
+
+
+def row(d, v0, key, ref, radius, end_time, flags, threads):
+    """One CSV row from a lassig JSON output `d` (a null measure counts as 0)."""
+    m = d[key] if d[key] is not None else 0.0
+    return dict(case=key, v0_mps=v0, h_mm=d["h_mm"], radius_mm=radius, end_time_us=end_time, time_us=d["time_us"],
+                stationary=str(d["stationary"]).lower(), particles=d["particles"], steps=d["steps"],
+                wall_s=d["wall_s"], measured_mps=m, experiment_mps=ref, error=abs(m - ref) / ref,
+                perforated=str(d["perforated"]).lower(), capped_kinetic_energy_J=d["capped_kinetic_energy_J"],
+                lassig_flags=flags, threads=threads)
 
 
 def write(rows, path):
@@ -95,16 +138,19 @@ def draw(rows, a):
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for v0, key in CASES:
-        pts = sorted((float(r["wall_s"]), float(r["error"]), float(r["h_mm"])) for r in rows if float(r["v0_mps"]) == v0)
+        pts = sorted((float(r["wall_s"]), float(r["error"]), float(r["h_mm"]), r.get("lassig_flags") or "",
+                      int(r.get("threads") or 2)) for r in rows if float(r["v0_mps"]) == v0)
         if not pts:
             continue
         ax.plot([p[0] for p in pts], [100 * p[1] for p in pts], "o-", label="DM2 %.0f m/s: %s" % (v0, key))
-        for w, e, h in pts:
-            ax.annotate("h=%g" % h, (w, 100 * e), textcoords="offset points", xytext=(4, 4), fontsize=8)
+        for w, e, h, fl, th in pts:
+            dtm = [x.split("=", 1)[1] for x in fl.split() if x.startswith("--dt-min=")]
+            label = "h=%g" % h + (" dt_min %s" % dtm[0] if dtm else "") + (" (%d thread%s)" % (th, "s" * (th > 1)) if th != 2 else "")
+            ax.annotate(label, (w, 100 * e), textcoords="offset points", xytext=(4, 4), fontsize=8)
             if abs(h - a.default_h) < 1e-9:
                 ax.plot([w], [100 * e], "s", ms=12, mfc="none", mec="k")
     ax.set_xscale("log")
-    ax.set_xlabel("wall time of the run [s] (one run each, 2 threads)")
+    ax.set_xlabel("wall time of the run [s] (one run each; 2 threads unless labelled)")
     ax.set_ylabel("error against experiment [%]")
     have_default = any(abs(float(r["h_mm"]) - a.default_h) < 1e-9 for r in rows)
     note = ("square: h = %g mm, lassig's DM2 default (the thesis' resolution)" % a.default_h if have_default else

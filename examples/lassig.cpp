@@ -64,10 +64,13 @@
 //    the rear face.
 // Numerics: 2D axisymmetric with --axisymmetric-form conservative and
 // --energy-form symmetric by default (as whipple_shield), since 2026-12-13.
-// --pair-loop symmetric (hvi::pair_loop; default gather, whose results do not
-// depend on the thread count) evaluates each pair once: DM2 3100 m/s at
-// h = 0.25 mm, radius 20 mm, 40 us took 47.8 s against 78.1 s (1.63x) with
-// v_front and px_impactor equal to 1e-10.
+// --pair-loop symmetric (hvi::pair_loop; lassig's default since 2026-12-22,
+// before gather) evaluates each pair once: DM2 3100 m/s at h = 0.25 mm,
+// radius 20 mm, 40 us took 47.8 s against 78.1 s (1.63x) with v_front and
+// px_impactor equal to 1e-10. Every validation run since 2026-12-14 used it,
+// so the default is now what was validated. Its results are reproducible
+// run to run for a fixed thread count, but their last bits depend on the
+// thread count; --pair-loop gather gives results independent of it.
 // Measured at h = 0.5 mm, radius 10 mm, end 40 us (capped = kinetic energy
 // the velocity cap removed; the impact energy is 1.5 kJ at 3100 m/s, 6.6 kJ
 // at 6591 m/s):
@@ -106,6 +109,33 @@
 // (v_res = 0 and the spall front steady) stopped as "stationary": KFRP at
 // 5370 m/s, h = 0.5 mm, stopped at 11.6 us, not perforated, with the
 // impactor's momentum still +0.123 kg m/s.
+//
+// Erosion (default since 2026-12-22). A particle whose CFL time step falls
+// below --dt-min is frozen: taken out of the dynamics, with its mass,
+// momentum and energies accounted (hvi::sph_options::freeze_below_dt_min;
+// frozen_* in the JSON). The default threshold is 1e-9 s x h / 0.15 mm, half
+// the first steps' time step at the thesis' DM2 resolution. Hydrocodes erode
+// cells that limit the step in the same way. --stop-below-dt-min stops the
+// run instead (the default before). Why: at h = 0.15 mm a few near-axis
+// target points ratchet to a solid at ~2.7 rho0 and tens of MJ/kg behind
+// open cracks (tests/data/composite_design.md, sessions 9 and 10), and their
+// sound speed of 35-200 km/s set a step of 1-4e-10 s for the whole run.
+// Measured, DM2 at h = 0.15 mm, radius 20 mm, one thread each, two runs side
+// by side (tests/validation/lassig/h015_e9/README.md):
+//
+//   v0     dt_min    v_res [m/s]   frozen: n, mass [mg], E [J]   steps    wall
+//   3100   3e-10     794           3, 0.03, -2.5                 100014   5301 s
+//   3100   1e-9      784           15, 0.21, 0.51                31290    964 s
+//   3532   3e-10     982           1, 0.01, -0.47                51895    2915 s
+//   3532   1e-9      980           16, 0.41, 3.2                 30948    1200 s
+//
+// (E = kinetic + internal energy of the frozen particles when frozen; the
+// internal energy of a compressed, cooled point can be negative.)
+//
+// The frozen mass is 2e-5 of the target's. The energy removed is 0.03-0.2%
+// of the impact energy. v_res moves by 1.3% and 0.2%, well inside a single
+// run's scatter (15% and 5% at h = 0.5 mm, ../tests/validation/lassig/
+// ensemble_h0.5.md).
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -132,12 +162,13 @@ struct options {
   // Scene (stored in restart files).
   std::string model = "DM2";
   double velocity = 3100.0, thickness_mm = 15.0, radius_mm = 40.0, h_mm = 0.0, end_time_us = 100.0;
-  double max_velocity_factor = 1.5, dt_min_s = 1e-15;
+  /// Erosion threshold [s]; < 0 until resolved: auto_dt_min_s(h) unless --dt-min is given.
+  double max_velocity_factor = 1.5, dt_min_s = -1.0;
   double impactor_strength_scale = 1.0;
-  bool freeze = false;
+  bool freeze = true;  ///< erode (freeze) below dt_min instead of stopping (default since 2026-12-22)
   bool energy_correction = true;  ///< hvi::sph_options::energy_correction
   std::string axisymmetric_form = "conservative", energy_form = "symmetric";
-  std::string pair_loop = "gather";
+  std::string pair_loop = "symmetric";  ///< default since 2026-12-22 (file comment)
   std::string integrator = "midpoint";  ///< hvi::sph_options::integrator
   double cfl = hvi::sph_options{}.cfl;  ///< hvi::sph_options::cfl (for time-step convergence checks)
   std::vector<std::string> sets;
@@ -145,6 +176,13 @@ struct options {
   std::string csv;
   hvi_examples::checkpoint_options ck;
   bool json = false, quiet = false, dt_report = false;
+
+  /// lassig's default erosion threshold for smoothing length h [mm]:
+  /// 1e-9 s x h / 0.15 mm, half the first steps' time step at the thesis'
+  /// DM2 resolution (2.0e-9 s at h = 0.15 mm, set by the shocked impactor at
+  /// the contact), scaled with h as the CFL step is. Why and what it changes:
+  /// the file comment, "Erosion".
+  static double auto_dt_min_s(double h_mm) { return 1e-9 * h_mm / 0.15; }
 
   /// The scene part as a restart file's first line (full precision).
   std::string scene_line() const {
@@ -372,6 +410,7 @@ int run(const Target& target_mat, const options& o, const hvi::io::json_object& 
   const double energy_end = s.sum().energy() + s.frozen_kinetic_energy() + s.frozen_internal_energy();
   j.set("energy_change_rel", (energy_end - energy0) / energy0);
   j.set("energy_change_with_capped_rel", (energy_end + s.capped_kinetic_energy() - energy0) / energy0);
+  j.set("dt_min_s", o.dt_min_s).set("freeze_below_dt_min", o.freeze);
   j.set("frozen_particles", s.frozen_count()).set("frozen_mass_kg", s.frozen_mass());
   j.set("frozen_kinetic_energy_J", s.frozen_kinetic_energy()).set("frozen_internal_energy_J", s.frozen_internal_energy());
   long n = 0;
@@ -396,10 +435,16 @@ int main(int argc, char** argv) {
   app.add_option("--h", o.h_mm, "smoothing length = spacing [mm] (default 0.15 for DM2, 0.10 otherwise)");
   app.add_option("--end-time", o.end_time_us, "latest end of the run [us]")->capture_default_str();
   app.add_option("--max-velocity-factor", o.max_velocity_factor, "maximum particle speed / v0")->capture_default_str();
-  app.add_option("--dt-min", o.dt_min_s, "minimum time step [s]: below it the run stops naming the limiting particle")
-      ->capture_default_str();
-  app.add_flag("--freeze-below-dt-min", o.freeze,
-               "freeze particles whose time step falls below --dt-min and go on (accounted in the report)");
+  auto* dt_min_opt = app.add_option("--dt-min", o.dt_min_s,
+                 "erosion threshold [s], 0-1e-6: a particle whose time step falls below it is frozen (default: "
+                 "1e-9 s x h / 0.15 mm; see --stop-below-dt-min)");
+  auto* freeze_flag = app.add_flag("--freeze-below-dt-min", o.freeze,
+                                   "freeze particles whose time step falls below --dt-min and go on (the default; "
+                                   "accounted in the report)");
+  app.add_flag("--stop-below-dt-min", [&o](std::int64_t) { o.freeze = false; },
+               "stop the run (exit 2, naming the particle) when the time step falls below --dt-min, instead of "
+               "freezing the particle")
+      ->excludes(freeze_flag);
   app.add_option("--axisymmetric-form", o.axisymmetric_form,
                  "axisymmetric discretisation: conservative (default: with the symmetric energy form, momentum and energy exact) or area-mass (hvi::axisymmetric_form)")
       ->capture_default_str();
@@ -410,8 +455,8 @@ int main(int argc, char** argv) {
   app.add_option("--energy-form", o.energy_form, "energy equation: symmetric, own-stress or per-particle (hvi::energy_form)")
       ->capture_default_str();
   app.add_option("--pair-loop", o.pair_loop,
-                 "gather (default: results independent of the thread count) or symmetric (each pair once, faster; "
-                 "hvi::pair_loop)")
+                 "symmetric (default: each pair once, 1.6x faster; results depend on the thread count in their last "
+                 "bits) or gather (results independent of the thread count; hvi::pair_loop)")
       ->capture_default_str();
   app.add_option("--integrator", o.integrator,
                  "midpoint (default: two rate evaluations per step) or leapfrog (one per step at the same CFL "
@@ -447,6 +492,8 @@ int main(int argc, char** argv) {
     hvi_examples::require_one_of("integrator", o.integrator, {"midpoint", "leapfrog"});
     if (o.h_mm == 0.0) o.h_mm = o.model == "DM2" ? 0.15 : 0.10;
     hvi::require_in("", "h", o.h_mm, 0.02, 1.0);
+    if (dt_min_opt->count() == 0 && o.ck.restart.empty()) o.dt_min_s = options::auto_dt_min_s(o.h_mm);  // a restart file holds its own
+    hvi::require_in("", "dt-min", o.dt_min_s, 0.0, 1e-6);
     return hvi::cards::with_composite_spec(
         o.model,
         [&](auto spec) {
