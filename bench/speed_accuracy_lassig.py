@@ -68,6 +68,7 @@ def main():
     ap.add_argument("--extra-arg", action="append", default=[], help="pass this argument to every lassig run")
     ap.add_argument("--import-json", nargs="+", default=[], help="add the rows of these lassig JSON outputs")
     ap.add_argument("--import-threads", type=int, default=1, help="OpenMP threads the imported runs used")
+    ap.add_argument("--import-flags", default="", help="lassig flags of imported plain JSON outputs (for the labels)")
     a = ap.parse_args()
     exp = experiments(a.experiments)
     rows = []
@@ -81,7 +82,7 @@ def main():
     for path in a.import_json:
         with open(path) as f:
             d = json.load(f)
-        flags = ""
+        flags = a.import_flags
         if "result" in d:  # a run record of tests/validation/lassig_report.py
             cmd = d.get("command", [])
             flags = " ".join(x for x in cmd if x.startswith("--dt-min") or x.startswith("--freeze") or

@@ -15,11 +15,14 @@
 // 679) where it used to stop the sphere; the report generator and the latest
 // report are in tests/validation/ (README.md there). Since the near-axis hoop
 // deviator of 2026-12-14 (solver::axis_hoop_deviator) DM2 at h = 0.5 mm,
-// radius 20 mm no longer perforates at 2052-2453 m/s and caps nothing; at the
-// thesis' h = 0.15 mm the time step still falls to ~1e-10 s after 6-8 us
-// (near-axis composite points whose solid stays compressed behind open
-// cracks: composite_design.md, session 9), so the thesis-resolution set has
-// not been run. DM1 remains a runaway (same file, "DM1: the runaway, traced").
+// radius 20 mm no longer perforates at 2052-2453 m/s and caps nothing. At the
+// thesis' h = 0.15 mm the time step falls to 1-4e-10 s after 6-8 us: a few
+// near-axis composite points keep their solid compressed behind open cracks
+// (composite_design.md, session 9). Since 2026-12-22 those points are eroded
+// by default ("Erosion" below), and the DM2 set at h = 0.15 mm has been run
+// (tests/validation/lassig/h015_e9/). It perforates at 2052-2453 m/s, where
+// the experiment did not. DM1 remains a runaway (same file, "DM1: the
+// runaway, traced").
 // --set NAME=VALUE overrides target-card constants (the thesis'
 // sensitivity variants). --impactor-strength-scale K multiplies the
 // impactor's Steinberg-Guinan yield (Y0, Ymax, Y_p) by K: the Al 1100-O
@@ -97,8 +100,13 @@
 //   wall [s]      11     25     50     113
 //
 // v_res is within the noise at every radius; v_front needs 40 mm (the 40 mm
-// and 100 mm runs agree to 1e-8). The default radius is therefore 40 mm; a
-// study at the thesis' resolution and at the other speeds is still to do.
+// and 100 mm runs agree to 1e-8). The default radius is therefore 40 mm.
+// Re-measured 2026-12-22 with the current debris definition and model (DM2,
+// 3100 and 6591 m/s, h = 0.49/0.50/0.51 mm, radii 10/20/40/100 mm;
+// tests/validation/lassig/radius_h0.5/README.md): 40 mm is again the
+// smallest radius whose runs stay within the noise of the 100 mm runs,
+// equal to them to 0.4% run for run. 20 mm is 5% slow in v_front at 6591
+// m/s, against a noise of 1.8%. Not yet studied at the thesis' h = 0.15 mm.
 //
 // The run ends at --end-time (default 100 us) or when v_res and v_front have
 // changed by less than 1% (or 5 m/s) over 3 checks 1 us apart, once the
@@ -135,7 +143,13 @@
 // The frozen mass is 2e-5 of the target's. The energy removed is 0.03-0.2%
 // of the impact energy. v_res moves by 1.3% and 0.2%, well inside a single
 // run's scatter (15% and 5% at h = 0.5 mm, ../tests/validation/lassig/
-// ensemble_h0.5.md).
+// ensemble_h0.5.md). At h = 0.5 mm (threshold 3.3e-9 s; radius 40 mm, 3100
+// and 6591 m/s, h = 0.49/0.50/0.51 mm; tests/validation/lassig/radius_h0.5/
+// r40_default_erosion against r40): four of six runs are bit-identical to
+// the runs with --dt-min 1e-10. Each of the other two freezes one particle
+// (0.4 and 2 mg). v_res moves by +0.6% and -1.2%, and v_front by +4.6% and
+// +1.1%, against a single run's scatter of 11% and 4% (v_res) and 4% and 2%
+// (v_front).
 #include <chrono>
 #include <cmath>
 #include <cstdint>
