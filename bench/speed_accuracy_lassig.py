@@ -89,6 +89,9 @@ def main():
                              x.startswith("--cfl") or x.startswith("--integrator"))
             d = d["result"]
         flags = d.get("lassig_flags", flags)
+        if "--dt-min" not in flags and d.get("dt_min_s") is not None:  # lassig's own default, which it reports
+            flags = (flags + " --dt-min=%.3g" % d["dt_min_s"] +
+                     (" --freeze-below-dt-min" if d.get("freeze_below_dt_min") else "")).strip()
         for v0, key in CASES:
             if abs(float(d["velocity_mps"]) - v0) < 1e-9 and d.get("model") == "DM2":
                 rows = [r for r in rows if not (abs(float(r["v0_mps"]) - v0) < 1e-9 and
@@ -140,13 +143,14 @@ def draw(rows, a):
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for v0, key in CASES:
         pts = sorted((float(r["wall_s"]), float(r["error"]), float(r["h_mm"]), r.get("lassig_flags") or "",
-                      int(r.get("threads") or 2)) for r in rows if float(r["v0_mps"]) == v0)
+                      int(r.get("threads") or 2), float(r["radius_mm"])) for r in rows if float(r["v0_mps"]) == v0)
         if not pts:
             continue
         ax.plot([p[0] for p in pts], [100 * p[1] for p in pts], "o-", label="DM2 %.0f m/s: %s" % (v0, key))
-        for w, e, h, fl, th in pts:
+        for w, e, h, fl, th, rad in pts:
             dtm = [x.split("=", 1)[1] for x in fl.split() if x.startswith("--dt-min=")]
-            label = "h=%g" % h + (" dt_min %s" % dtm[0] if dtm else "") + (" (%d thread%s)" % (th, "s" * (th > 1)) if th != 2 else "")
+            label = ("h=%g" % h + (" R=%g" % rad if abs(rad - a.radius) > 1e-9 else "") +
+                     (" dt_min %s" % dtm[0] if dtm else "") + (" (%d thread%s)" % (th, "s" * (th > 1)) if th != 2 else ""))
             ax.annotate(label, (w, 100 * e), textcoords="offset points", xytext=(4, 4), fontsize=8)
             if abs(h - a.default_h) < 1e-9:
                 ax.plot([w], [100 * e], "s", ms=12, mfc="none", mec="k")
