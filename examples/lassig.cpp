@@ -18,8 +18,9 @@
 // radius 20 mm no longer perforates at 2052-2453 m/s and caps nothing. At the
 // thesis' h = 0.15 mm the time step falls to 1-4e-10 s after 6-8 us: a few
 // near-axis composite points keep their solid compressed behind open cracks
-// (composite_design.md, session 9). Since 2026-12-22 those points are eroded
-// by default ("Erosion" below), and the DM2 set at h = 0.15 mm has been run
+// (composite_design.md, session 9). --freeze-below-dt-min erodes those
+// points ("Erosion" below: not the default, because at 6591 m/s it erodes
+// debris too). With it the DM2 set at h = 0.15 mm has been run
 // (tests/validation/lassig/h015_e9/). It perforates at 2052-2453 m/s, where
 // the experiment did not. DM1 remains a runaway (same file, "DM1: the
 // runaway, traced").
@@ -118,16 +119,23 @@
 // 5370 m/s, h = 0.5 mm, stopped at 11.6 us, not perforated, with the
 // impactor's momentum still +0.123 kg m/s.
 //
-// Erosion (default since 2026-12-22). A particle whose CFL time step falls
-// below --dt-min is frozen: taken out of the dynamics, with its mass,
-// momentum and energies accounted (hvi::sph_options::freeze_below_dt_min;
-// frozen_* in the JSON). The default threshold is 1e-9 s x h / 0.15 mm, half
-// the first steps' time step at the thesis' DM2 resolution. Hydrocodes erode
-// cells that limit the step in the same way. --stop-below-dt-min stops the
-// run instead (the default before). Why: at h = 0.15 mm a few near-axis
-// target points ratchet to a solid at ~2.7 rho0 and tens of MJ/kg behind
-// open cracks (tests/data/composite_design.md, sessions 9 and 10), and their
-// sound speed of 35-200 km/s set a step of 1-4e-10 s for the whole run.
+// Erosion (--freeze-below-dt-min; off by default). A particle whose CFL
+// time step falls below --dt-min is frozen: taken out of the dynamics, with
+// its mass, momentum and energies accounted (hvi::sph_options::
+// freeze_below_dt_min; frozen_* in the JSON). Without --dt-min the threshold
+// is then 1e-9 s x h / 0.15 mm, half the first steps' time step at the
+// thesis' DM2 resolution. Hydrocodes erode cells that limit the step in the
+// same way. Why: at h = 0.15 mm a few near-axis target points ratchet to a
+// solid at ~2.7 rho0 and tens of MJ/kg behind open cracks
+// (tests/data/composite_design.md, sessions 9 and 10), and their sound speed
+// of 35-200 km/s set a step of 1-4e-10 s for the whole run.
+// Why not the default (decided 2026-12-22, after it had been the default for
+// a few hours): at 6591 m/s, with every other default (radius 40 mm), the 1e-9 s
+// threshold froze 194 particles, 51 mg moving at ~3 km/s, and 326 J (4.9% of
+// the impact energy). They were debris, not ratchet points, and v_front came
+// out 1998 m/s (-18.7%), against 2175 m/s with 3e-10 s at radius 20 mm
+// (tests/validation/lassig/defaults/). A threshold that is harmless at one
+// speed removes the debris front at another, so the user chooses it.
 // Measured, DM2 at h = 0.15 mm, radius 20 mm, one thread each, two runs side
 // by side (tests/validation/lassig/h015_e9/README.md):
 //
@@ -176,10 +184,11 @@ struct options {
   // Scene (stored in restart files).
   std::string model = "DM2";
   double velocity = 3100.0, thickness_mm = 15.0, radius_mm = 40.0, h_mm = 0.0, end_time_us = 100.0;
-  /// Erosion threshold [s]; < 0 until resolved: auto_dt_min_s(h) unless --dt-min is given.
+  /// Minimum time step [s]; < 0 until resolved: auto_dt_min_s(h) with --freeze-below-dt-min and no --dt-min,
+  /// 1e-15 s (no practical limit) otherwise.
   double max_velocity_factor = 1.5, dt_min_s = -1.0;
   double impactor_strength_scale = 1.0;
-  bool freeze = true;  ///< erode (freeze) below dt_min instead of stopping (default since 2026-12-22)
+  bool freeze = false;  ///< erode (freeze) below dt_min instead of stopping (file comment, "Erosion")
   bool energy_correction = true;  ///< hvi::sph_options::energy_correction
   std::string axisymmetric_form = "conservative", energy_form = "symmetric";
   std::string pair_loop = "symmetric";  ///< default since 2026-12-22 (file comment)
@@ -191,7 +200,7 @@ struct options {
   hvi_examples::checkpoint_options ck;
   bool json = false, quiet = false, dt_report = false;
 
-  /// lassig's default erosion threshold for smoothing length h [mm]:
+  /// The erosion threshold of --freeze-below-dt-min without --dt-min, for smoothing length h [mm]:
   /// 1e-9 s x h / 0.15 mm, half the first steps' time step at the thesis'
   /// DM2 resolution (2.0e-9 s at h = 0.15 mm, set by the shocked impactor at
   /// the contact), scaled with h as the CFL step is. Why and what it changes:
@@ -450,15 +459,11 @@ int main(int argc, char** argv) {
   app.add_option("--end-time", o.end_time_us, "latest end of the run [us]")->capture_default_str();
   app.add_option("--max-velocity-factor", o.max_velocity_factor, "maximum particle speed / v0")->capture_default_str();
   auto* dt_min_opt = app.add_option("--dt-min", o.dt_min_s,
-                 "erosion threshold [s], 0-1e-6: a particle whose time step falls below it is frozen (default: "
-                 "1e-9 s x h / 0.15 mm; see --stop-below-dt-min)");
-  auto* freeze_flag = app.add_flag("--freeze-below-dt-min", o.freeze,
-                                   "freeze particles whose time step falls below --dt-min and go on (the default; "
-                                   "accounted in the report)");
-  app.add_flag("--stop-below-dt-min", [&o](std::int64_t) { o.freeze = false; },
-               "stop the run (exit 2, naming the particle) when the time step falls below --dt-min, instead of "
-               "freezing the particle")
-      ->excludes(freeze_flag);
+                 "minimum time step [s], 0-1e-6: below it the run stops (exit 2) naming the limiting particle, or "
+                 "with --freeze-below-dt-min the particle is frozen (default 1e-15 s; with "
+                 "--freeze-below-dt-min 1e-9 s x h / 0.15 mm)");
+  app.add_flag("--freeze-below-dt-min", o.freeze,
+               "freeze particles whose time step falls below --dt-min and go on (erosion; accounted in the report)");
   app.add_option("--axisymmetric-form", o.axisymmetric_form,
                  "axisymmetric discretisation: conservative (default: with the symmetric energy form, momentum and energy exact) or area-mass (hvi::axisymmetric_form)")
       ->capture_default_str();
@@ -506,7 +511,8 @@ int main(int argc, char** argv) {
     hvi_examples::require_one_of("integrator", o.integrator, {"midpoint", "leapfrog"});
     if (o.h_mm == 0.0) o.h_mm = o.model == "DM2" ? 0.15 : 0.10;
     hvi::require_in("", "h", o.h_mm, 0.02, 1.0);
-    if (dt_min_opt->count() == 0 && o.ck.restart.empty()) o.dt_min_s = options::auto_dt_min_s(o.h_mm);  // a restart file holds its own
+    if (dt_min_opt->count() == 0 && o.ck.restart.empty())  // a restart file holds its own
+      o.dt_min_s = o.freeze ? options::auto_dt_min_s(o.h_mm) : 1e-15;
     hvi::require_in("", "dt-min", o.dt_min_s, 0.0, 1e-6);
     return hvi::cards::with_composite_spec(
         o.model,

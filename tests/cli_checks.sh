@@ -22,7 +22,6 @@ expect_exit 1 "parameter velocity" "$bin/lassig" --velocity -5
 expect_exit 1 "parameter velocity" "$bin/lassig" --velocity nan
 expect_exit 1 "parameter model" "$bin/lassig" --model DM9
 expect_exit 1 "parameter dt-min" "$bin/lassig" --dt-min -1
-expect_exit 1 "stop-below-dt-min" "$bin/lassig" --freeze-below-dt-min --stop-below-dt-min
 expect_exit 1 "parameter h" "$bin/piekutowski" --h 0
 expect_exit 1 "parameter thickness" "$bin/piekutowski" --thickness -1
 expect_exit 1 "parameter geometry" "$bin/piekutowski" --geometry cone
@@ -73,12 +72,18 @@ o = json.load(sys.stdin)
 for k in ("v_res_mps", "v_peak_mps", "px_impactor_kgms", "rear_spall_mass_kg", "rear_bulge_mm", "wall_s"):
     assert isinstance(o[k], (int, float)), k
 assert "v_front_mps" in o and isinstance(o["perforated"], bool), o
-# the default erosion threshold, 1e-9 s x h / 0.15 mm, and erosion on
-assert abs(o["dt_min_s"] - 1e-9 / 0.15) < 1e-21 and o["freeze_below_dt_min"] is True, o'; then
+# no erosion by default (dt_min 1e-15 s, no freezing)
+assert o["dt_min_s"] == 1e-15 and o["freeze_below_dt_min"] is False, o'; then
   pass=$((pass + 1)); else echo "FAIL: lassig --json output: $out"; fail=$((fail + 1)); fi
-# --stop-below-dt-min restores the stop: a threshold above every step stops the run with exit 2, naming the particle.
-expect_exit 2 "particle" "$bin/lassig" --model DM2 --velocity 3100 --h 1 --radius 10 --end-time 5 --dt-min 1e-6 \
-  --stop-below-dt-min --quiet
+# --freeze-below-dt-min without --dt-min erodes at 1e-9 s x h / 0.15 mm.
+out=$("$bin/lassig" --model DM2 --velocity 3100 --h 1 --radius 10 --end-time 1 --freeze-below-dt-min --json --quiet 2>/dev/null)
+if printf '%s' "$out" | /usr/bin/python3 -c '
+import json, sys
+o = json.load(sys.stdin)
+assert abs(o["dt_min_s"] - 1e-9 / 0.15) < 1e-21 and o["freeze_below_dt_min"] is True, o'; then
+  pass=$((pass + 1)); else echo "FAIL: lassig --freeze-below-dt-min threshold: $out"; fail=$((fail + 1)); fi
+# A threshold above every step stops the run with exit 2, naming the particle.
+expect_exit 2 "particle" "$bin/lassig" --model DM2 --velocity 3100 --h 1 --radius 10 --end-time 5 --dt-min 1e-6 --quiet
 
 # The validation report generator on a coarse, short set (seconds): it writes
 # the report with every case and the must-show checks.
