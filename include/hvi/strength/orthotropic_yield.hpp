@@ -126,11 +126,7 @@ class quadratic_yield {
     return 0.0;
   }
   /// Effective stress sigma_bar = sqrt(3/2 sigma_y^T A sigma_y) of a stress.
-  real effective_stress(const voigt::vector& s) const noexcept {
-    const voigt::vector y = seen(s);
-    const real f = y.dot(voigt::orthotropic_times(A_, y));
-    return std::sqrt(1.5 * std::max(f, 0.0));
-  }
+  real effective_stress(const voigt::vector& s) const noexcept { return std::sqrt(1.5 * std::max(form(s).q, 0.0)); }
   /// d sigma_bar / d sigma (strain-like Voigt vector). Zero at sigma_bar = 0.
   voigt::vector gradient(const voigt::vector& s) const noexcept {
     voigt::vector g;
@@ -149,19 +145,8 @@ class quadratic_yield {
   /// mapping divides by sigma_bar again, and the reciprocal formed once
   /// takes a division off its iteration chain.
   real effective_and_gradient(const voigt::vector& s, voigt::vector& g, real& inv) const noexcept {
-    // Written in scalars: the Eigen temporaries for y and A y went through
-    // the stack as single doubles read back as pairs, a store-forwarding
-    // stall on the return mapping's iteration chain (perf annotate: the
-    // loads after those stores held most of this function's samples).
-    const real w = shift(s);
-    const real y0 = s(0) + w, y1 = s(1) + w, y2 = s(2) + w;
-    const voigt::matrix& A = A_;
-    const real a0 = A(0, 0) * y0 + A(0, 1) * y1 + A(0, 2) * y2;
-    const real a1 = A(1, 0) * y0 + A(1, 1) * y1 + A(1, 2) * y2;
-    const real a2 = A(2, 0) * y0 + A(2, 1) * y1 + A(2, 2) * y2;
-    const real a3 = A(3, 3) * s(3), a4 = A(4, 4) * s(4), a5 = A(5, 5) * s(5);
-    const real q = y0 * a0 + y1 * a1 + y2 * a2 + s(3) * a3 + s(4) * a4 + s(5) * a5;
-    const real x = 1.5 * std::max(q, 0.0);
+    const quadratic_form f = form(s);
+    const real x = 1.5 * std::max(f.q, 0.0);
     const real sb = std::sqrt(x);
     if (!(sb > 0.0)) {
       g.setZero();
@@ -170,12 +155,7 @@ class quadratic_yield {
     }
     inv = sb * (1.0 / x);  // 1/sb, the division beside the root, not after it (within 2 ulp)
     const real c = 1.5 * inv;
-    g(0) = c * a0;
-    g(1) = c * a1;
-    g(2) = c * a2;
-    g(3) = c * a3;
-    g(4) = c * a4;
-    g(5) = c * a5;
+    for (int i = 0; i < 6; ++i) g(i) = c * f.Ay[i];
     bool dev = mode_ == pressure_mode::deviator;
     if (mode_ == pressure_mode::tension_only) dev = eos::pressure_of(s) > 0.0;
     if (dev) {  // d sigma_y / d sigma = I - d d^T / 3 on the normal part
@@ -320,6 +300,29 @@ class quadratic_yield {
   }
 
  protected:
+  /// A sigma_y and sigma_y^T A sigma_y of a stress.
+  struct quadratic_form {
+    real Ay[6];
+    real q;
+  };
+  /// The quadratic form of effective_stress and effective_and_gradient, in
+  /// scalars: the Eigen temporaries for sigma_y and A sigma_y went through
+  /// the stack as single doubles read back as pairs, a store-forwarding
+  /// stall on the return mapping's iteration chain (perf annotate: the loads
+  /// after those stores held most of effective_and_gradient's samples).
+  quadratic_form form(const voigt::vector& s) const noexcept {
+    const real w = shift(s);
+    const real y0 = s(0) + w, y1 = s(1) + w, y2 = s(2) + w;
+    const voigt::matrix& A = A_;
+    quadratic_form f;
+    f.Ay[0] = A(0, 0) * y0 + A(0, 1) * y1 + A(0, 2) * y2;
+    f.Ay[1] = A(1, 0) * y0 + A(1, 1) * y1 + A(1, 2) * y2;
+    f.Ay[2] = A(2, 0) * y0 + A(2, 1) * y1 + A(2, 2) * y2;
+    for (int i = 3; i < 6; ++i) f.Ay[i] = A(i, i) * s(i);
+    f.q = y0 * f.Ay[0] + y1 * f.Ay[1] + y2 * f.Ay[2] + s(3) * f.Ay[3] + s(4) * f.Ay[4] + s(5) * f.Ay[5];
+    return f;
+  }
+
   voigt::matrix A_ = voigt::matrix::Zero();
   pressure_mode mode_ = pressure_mode::tension_only;
 };
