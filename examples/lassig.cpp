@@ -136,6 +136,31 @@
 // out 1998 m/s (-18.7%), against 2175 m/s with 3e-10 s at radius 20 mm
 // (tests/validation/lassig/defaults/). A threshold that is harmless at one
 // speed removes the debris front at another, so the user chooses it.
+// (Corrected 2026-12-23, from the freeze log below: 147 of those particles,
+// 49 mg and 241 J, were the shocked impactor itself, with sound speeds of
+// 0.3-8.1 km/s. At 6591 m/s the shock phase steps at 1.0-1.2e-9 s, so a
+// threshold on the step at 1e-9 s cuts into the shock. But the v_front
+// shortfall was not that: with erosion by sound speed, which leaves the
+// impactor whole, v_front is still 2030 m/s at radius 40 mm; see
+// tests/validation/lassig/erode_c15/README.md.)
+//
+// Erosion by sound speed (--erode-sound-speed C; off by default;
+// hvi::sph_options::erode_sound_speed): the particle that limits the step is
+// frozen, with the same accounting, while its sound speed exceeds C. The
+// spurious states that hold the h = 0.15 mm runs have sound speeds no state
+// of this impact can have: the crack ratchet's solid at 2-2.7 rho0 behind
+// open cracks (15-100 km/s), and hot target points expanded to 0.25-0.5 rho0
+// with 2-3e7 J/kg, whose Mie-Gruneisen pressure stays tens of GPa
+// (15-30 km/s). The shock's own states are the bound's floor: the run
+// computes the planar impedance match of the impactor on the target at v0
+// (each Hugoniot from the jump conditions on its EOS,
+// hvi::measure::impedance_match_rh), the target's point-model wave speed
+// and the impactor's bulk-plus-shear speed there
+// (impact_shock_sound_speed_*_mps in the JSON), and refuses a C below 1.25x
+// the larger (exit 1). DM2: 7.5 km/s at 2052 m/s to 10.8 km/s at 6591 and
+// 12.3 km/s at 8000. Every frozen particle is printed on stderr
+// ("eroded: ...": time, body, position, velocity, mass, step, sound speed,
+// density, solid density, open cracks, energy; solver::freeze_events()).
 // Measured, DM2 at h = 0.15 mm, radius 20 mm, one thread each, two runs side
 // by side (tests/validation/lassig/h015_e9/README.md):
 //
@@ -175,6 +200,7 @@
 #include "hvi/material/cards/cards.hpp"
 #include "hvi/material/cards/composites.hpp"
 #include "hvi/measure/fragments.hpp"
+#include "hvi/measure/impedance_match.hpp"
 #include "hvi/scene/shapes.hpp"
 #include "hvi/solver/solver.hpp"
 
@@ -189,6 +215,8 @@ struct options {
   double max_velocity_factor = 1.5, dt_min_s = -1.0;
   double impactor_strength_scale = 1.0;
   bool freeze = false;  ///< erode (freeze) below dt_min instead of stopping (file comment, "Erosion")
+  /// Erode the step-limiting particle while its sound speed exceeds this [m/s] (+inf: off; file comment, "Erosion").
+  double erode_sound_speed = INFINITY;
   bool energy_correction = true;  ///< hvi::sph_options::energy_correction
   std::string axisymmetric_form = "conservative", energy_form = "symmetric";
   std::string pair_loop = "symmetric";  ///< default since 2026-12-22 (file comment)
@@ -218,6 +246,7 @@ struct options {
       << " impactor_strength_scale=" << impactor_strength_scale << " energy_correction=" << (energy_correction ? 1 : 0);
     if (integrator != "midpoint") s << " integrator=" << integrator;  // files of the midpoint rule keep their first line
     if (cfl != hvi::sph_options{}.cfl) s << " cfl=" << cfl;               // likewise those at the default CFL factor
+    if (std::isfinite(erode_sound_speed)) s << " erode_sound_speed=" << erode_sound_speed;  // likewise without it
     for (const auto& kv : sets) s << " set=" << kv;
     s << "\n";
     return s.str();
@@ -229,6 +258,7 @@ struct options {
     // Written only when not the default (scene_line), so absent means the default, whatever the command line says.
     integrator = "midpoint";
     cfl = hvi::sph_options{}.cfl;
+    erode_sound_speed = INFINITY;
     hvi_examples::read_restart_scene(ck.restart, "hvi-lassig-checkpoint", "a lassig restart file",
                                      [&](const std::string& k, const std::string& v) {
                                        if (k == "model") model = v;
@@ -246,6 +276,7 @@ struct options {
                                        else if (k == "pair_loop") pair_loop = v;
                                        else if (k == "integrator") integrator = v;
                                        else if (k == "cfl") cfl = std::stod(v);
+                                       else if (k == "erode_sound_speed") erode_sound_speed = std::stod(v);
                                        else if (k == "impactor_strength_scale") impactor_strength_scale = std::stod(v);
                                        else if (k == "set") sets.push_back(v);
                                        else return false;
@@ -323,12 +354,38 @@ measures measure(const S& s, double T, double h, double m_imp, double v0) {
   return r;
 }
 
+/// The sound speeds of the impact's own shock states [m/s]: the planar
+/// impedance match of the impactor onto the target at v0 (each side's
+/// principal Hugoniot from the jump conditions on its EOS), the target's
+/// wave speed there as the solver computes it for a point (stiffness and EOS),
+/// the impactor's bulk plus shear (4G/3rho). The bound of --erode-sound-speed
+/// must lie above both (file comment, "Erosion").
+struct shock_speeds {
+  double target = 0, impactor = 0, up_target = 0;
+};
+template <class Target>
+shock_speeds impact_shock_sound_speeds(const Target& t, const hvi::cards::metal_sg& imp, double v0) {
+  const auto m = hvi::measure::impedance_match_rh(imp.eos, t.coupling.eos(), v0);
+  const auto ht = hvi::measure::hugoniot_state(t.coupling.eos(), m.up_target);
+  const auto hi = hvi::measure::hugoniot_state(imp.eos, v0 - m.up_target);
+  const hvi::strength::thermo_state st{hi.p, hi.rho, imp.T0 + hi.e / imp.cv, 0.0, imp.rho0()};
+  const double ci2 = hi.c * hi.c + 4.0 * imp.strength.shear_modulus(st) / (3.0 * hi.rho);
+  return {std::sqrt(t.coupling.wave_speed2(ht.rho, ht.e)), std::sqrt(ci2), m.up_target};
+}
+
+/// --erode-sound-speed may not reach into the impact's own shock states: its lower limit (file comment, "Erosion").
+inline constexpr double erode_margin = 1.25;
+
 template <class Target>
 int run(const Target& target_mat, const options& o, const hvi::io::json_object& settings) {
   using namespace hvi;
   using I = cards::metal_sg;
   const double h = o.h_mm * 1e-3, T = o.thickness_mm * 1e-3, Rt = o.radius_mm * 1e-3, R = 3.0e-3;
-  body<2, I> imp("impactor", cards::al1100_o_scaled(o.impactor_strength_scale));
+  const auto imp_mat = cards::al1100_o_scaled(o.impactor_strength_scale);
+  const shock_speeds cs = impact_shock_sound_speeds(target_mat, imp_mat, o.velocity);
+  if (std::isfinite(o.erode_sound_speed))
+    hvi::require_in("", "erode-sound-speed", o.erode_sound_speed, erode_margin * std::max(cs.target, cs.impactor), 1e8);
+  body<2, I> imp("impactor", imp_mat);
   body<2, Target> tgt("target", target_mat);
   scene::fill_sphere<geometry::axisymmetric>(imp, vec<2>(-R - 0.5 * h, 0), R, h, vec<2>(o.velocity, 0), h);
   scene::fill_plate<geometry::axisymmetric>(tgt, 0.0, T, Rt, h, h);
@@ -340,6 +397,7 @@ int run(const Target& target_mat, const options& o, const hvi::io::json_object& 
   so.v_max = o.max_velocity_factor * o.velocity;
   so.dt_min = o.dt_min_s;
   so.freeze_below_dt_min = o.freeze;
+  so.erode_sound_speed = o.erode_sound_speed;
   so.axisymmetric = hvi_examples::axisymmetric_form_of(o.axisymmetric_form);
   so.energy = hvi_examples::energy_form_of(o.energy_form);
   so.energy_correction = o.energy_correction;
@@ -382,9 +440,18 @@ int run(const Target& target_mat, const options& o, const hvi::io::json_object& 
     }
     s.save(out);
   });
+  std::size_t n_eroded_logged = 0;  // freeze events printed so far (one stderr line each)
   while (s.time() < t_end) {
     if (ck.should_stop(s.steps())) break;
     s.step();
+    for (; n_eroded_logged < s.freeze_events().size(); ++n_eroded_logged) {
+      const auto& ev = s.freeze_events()[n_eroded_logged];
+      std::fprintf(stderr,
+                   "  eroded: t = %.4g us, %s particle %zu at (%.4g, %.4g) mm, v = (%.4g, %.4g) m/s, m = %.3g kg, dt = %.3g s, "
+                   "c = %.4g m/s, rho = %.4g kg/m^3, solid %.4g kg/m^3, %d open, e = %.3g J/kg\n",
+                   ev.t * 1e6, ev.body == 0 ? "impactor" : "target", ev.particle, ev.x[0] * 1e3, ev.x[1] * 1e3, ev.v[0], ev.v[1], ev.m,
+                   ev.dt, ev.c, ev.rho, ev.solid_rho, ev.open_directions, ev.e);
+    }
     if (prog.update(s.steps(), s.time(), s.last_dt()) && o.dt_report) {
       const auto lim = s.limit();
       std::fprintf(stderr, "  dt limit %.3g s: body %s particle %zu at (%.3g, %.3g) mm, c = %.4g m/s, mu_max = %.4g m/s, rho = %.4g kg/m^3\n",
@@ -434,6 +501,9 @@ int run(const Target& target_mat, const options& o, const hvi::io::json_object& 
   j.set("energy_change_rel", (energy_end - energy0) / energy0);
   j.set("energy_change_with_capped_rel", (energy_end + s.capped_kinetic_energy() - energy0) / energy0);
   j.set("dt_min_s", o.dt_min_s).set("freeze_below_dt_min", o.freeze);
+  if (std::isfinite(o.erode_sound_speed)) j.set("erode_sound_speed_mps", o.erode_sound_speed);
+  else j.set("erode_sound_speed_mps", nullptr);
+  j.set("impact_shock_sound_speed_target_mps", cs.target).set("impact_shock_sound_speed_impactor_mps", cs.impactor);
   j.set("frozen_particles", s.frozen_count()).set("frozen_mass_kg", s.frozen_mass());
   j.set("frozen_kinetic_energy_J", s.frozen_kinetic_energy()).set("frozen_internal_energy_J", s.frozen_internal_energy());
   long n = 0;
@@ -464,6 +534,9 @@ int main(int argc, char** argv) {
                  "--freeze-below-dt-min 1e-9 s x h / 0.15 mm)");
   app.add_flag("--freeze-below-dt-min", o.freeze,
                "freeze particles whose time step falls below --dt-min and go on (erosion; accounted in the report)");
+  auto* erode_c_opt = app.add_option("--erode-sound-speed", o.erode_sound_speed,
+                 "erode (freeze, accounted as --freeze-below-dt-min) the particle that limits the time step while "
+                 "its sound speed exceeds this [m/s], 1e3-1e8 (default: off)");
   app.add_option("--axisymmetric-form", o.axisymmetric_form,
                  "axisymmetric discretisation: conservative (default: with the symmetric energy form, momentum and energy exact) or area-mass (hvi::axisymmetric_form)")
       ->capture_default_str();
@@ -514,6 +587,7 @@ int main(int argc, char** argv) {
     if (dt_min_opt->count() == 0 && o.ck.restart.empty())  // a restart file holds its own
       o.dt_min_s = o.freeze ? options::auto_dt_min_s(o.h_mm) : 1e-15;
     hvi::require_in("", "dt-min", o.dt_min_s, 0.0, 1e-6);
+    if (erode_c_opt->count() > 0) hvi::require_in("", "erode-sound-speed", o.erode_sound_speed, 1e3, 1e8);
     return hvi::cards::with_composite_spec(
         o.model,
         [&](auto spec) {

@@ -73,7 +73,7 @@ for k in ("v_res_mps", "v_peak_mps", "px_impactor_kgms", "rear_spall_mass_kg", "
     assert isinstance(o[k], (int, float)), k
 assert "v_front_mps" in o and isinstance(o["perforated"], bool), o
 # no erosion by default (dt_min 1e-15 s, no freezing)
-assert o["dt_min_s"] == 1e-15 and o["freeze_below_dt_min"] is False, o'; then
+assert o["dt_min_s"] == 1e-15 and o["freeze_below_dt_min"] is False and o["erode_sound_speed_mps"] is None, o'; then
   pass=$((pass + 1)); else echo "FAIL: lassig --json output: $out"; fail=$((fail + 1)); fi
 # --freeze-below-dt-min without --dt-min erodes at 1e-9 s x h / 0.15 mm.
 out=$("$bin/lassig" --model DM2 --velocity 3100 --h 1 --radius 10 --end-time 1 --freeze-below-dt-min --json --quiet 2>/dev/null)
@@ -84,6 +84,18 @@ assert abs(o["dt_min_s"] - 1e-9 / 0.15) < 1e-21 and o["freeze_below_dt_min"] is 
   pass=$((pass + 1)); else echo "FAIL: lassig --freeze-below-dt-min threshold: $out"; fail=$((fail + 1)); fi
 # A threshold above every step stops the run with exit 2, naming the particle.
 expect_exit 2 "particle" "$bin/lassig" --model DM2 --velocity 3100 --h 1 --radius 10 --end-time 5 --dt-min 1e-6 --quiet
+# Erosion by sound speed: its range, a bound inside the impact's own shock states refused (DM2 at
+# 6591 m/s: the shocked target's wave speed is 10.8 km/s, so the floor is 1.25 x that), the bound and the
+# shock speeds in the JSON.
+expect_exit 1 "parameter erode-sound-speed" "$bin/lassig" --model DM2 --velocity 3100 --erode-sound-speed 500
+expect_exit 1 "parameter erode-sound-speed = 12000 is outside its valid range \[13" "$bin/lassig" --model DM2 --velocity 6591 --erode-sound-speed 12000
+out=$("$bin/lassig" --model DM2 --velocity 6591 --h 1 --radius 10 --end-time 1 --erode-sound-speed 15000 --json --quiet 2>/dev/null)
+if printf '%s' "$out" | /usr/bin/python3 -c '
+import json, sys
+o = json.load(sys.stdin)
+assert o["erode_sound_speed_mps"] == 15000 and 1.0e4 < o["impact_shock_sound_speed_target_mps"] < 1.2e4, o
+assert o["impact_shock_sound_speed_impactor_mps"] > 5386, o'; then
+  pass=$((pass + 1)); else echo "FAIL: lassig --erode-sound-speed: $out"; fail=$((fail + 1)); fi
 
 # The validation report generator on a coarse, short set (seconds): it writes
 # the report with every case and the must-show checks.

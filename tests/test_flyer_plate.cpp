@@ -53,6 +53,32 @@ TEST_CASE("exact references: impedance matching and release", "[reference]") {
   CHECK(exact(a, a, 8000.0).ufs > 8000.0 * 1.02);
 }
 
+TEST_CASE("exact references: the Hugoniot state from Rankine-Hugoniot on any EOS matches the Us-up form", "[reference]") {
+  // hugoniot_state solves the jump conditions on evaluate(rho, e) alone; for the
+  // Mie-Gruneisen EOS its state must be the one of the Us-up line: rho0 Us/(Us - up), rho0 Us up, up^2/2.
+  const auto a = cards::as_hydro(cards::al6061_t6());
+  for (double up : {100.0, 1000.0, 3000.0, 6000.0}) {
+    const auto h = measure::hugoniot_state(a.eos, up);
+    const double us = a.eos.shock_speed(up);
+    INFO("up = " << up << ": rho " << h.rho << ", p " << h.p);
+    CHECK(h.rho == Approx(2703.0 * us / (us - up)).epsilon(1e-9));
+    CHECK(h.p == Approx(a.eos.hugoniot_pressure_of_up(up)).epsilon(1e-8));
+    CHECK(h.e == Approx(0.5 * up * up).epsilon(1e-9));
+    CHECK(h.c == Approx(std::sqrt(a.eos.evaluate(h.rho, h.e).c2)).epsilon(1e-12));
+  }
+  // The impedance match on these Hugoniots is the Us-up one: aluminium onto C45 steel at 6 km/s.
+  const auto cu = cards::as_hydro(cards::c45());
+  const auto m1 = measure::impedance_match(a.eos, cu.eos, 6000.0), m2 = measure::impedance_match_rh(a.eos, cu.eos, 6000.0);
+  CHECK(m2.up_target == Approx(m1.up_target).epsilon(1e-8));
+  CHECK(m2.pressure == Approx(m1.pressure).epsilon(1e-8));
+  CHECK(m2.us_target == Approx(m1.us_target).epsilon(1e-7));
+  CHECK(m2.us_flyer == Approx(m1.us_flyer).epsilon(1e-7));
+  // At rest: the reference state.
+  const auto z = measure::hugoniot_state(a.eos, 0.0);
+  CHECK(z.rho == 2703.0);
+  CHECK(z.c == Approx(5240.0).epsilon(1e-6));
+}
+
 TEST_CASE("flyer plate (hydro): symmetric aluminium impacts, 0.5 to 8 km/s, within 2% of Rankine-Hugoniot",
           "[flyer_plate][shock]") {
   const auto a = cards::as_hydro(cards::al6061_t6());

@@ -255,3 +255,47 @@ TEST_CASE("time-step controls: freezing the particle below dt_min lets the run g
   CHECK(s.get<0>().v[25][0] == 0.0);
   CHECK(s.last_dt() >= o.dt_min);
 }
+
+TEST_CASE("time-step controls: erosion by sound speed freezes the over-compressed particle, not a normal one", "[controls]") {
+  using M = cards::metal_hydro;
+  const double dx = 0.02e-3;
+  body<1, M> b("slab", cards::as_hydro(cards::al6061_t6()));
+  scene::detail::fill_line(b, 0.0, 50, dx, 0.0, dx);
+  b.rho[25] *= 1.6;
+  sph_options o;
+  solver<policies<geometry::planar_1d>, M> probe(o, body<1, M>(b));
+  const auto& c = probe.get<0>().c;
+  double c_rest = 0;
+  for (std::size_t i = 0; i < c.size(); ++i)
+    if (i != 25) c_rest = std::max(c_rest, c[i]);
+  REQUIRE(c[25] > 1.5 * c_rest);
+  // Above every sound speed: nothing is eroded, and the run is the one without the option, bit for bit.
+  o.erode_sound_speed = 2.0 * c[25];
+  solver<policies<geometry::planar_1d>, M> off(o, body<1, M>(b));
+  solver<policies<geometry::planar_1d>, M> plain(sph_options{}, body<1, M>(b));
+  for (int k = 0; k < 5; ++k) off.step(), plain.step();
+  CHECK(off.frozen_count() == 0);
+  CHECK(off.get<0>().x[24][0] == plain.get<0>().x[24][0]);
+  // Between the outlier's and the others': the outlier goes first, at the first step, with no dt_min involved.
+  o.erode_sound_speed = std::sqrt(c[25] * c_rest);
+  solver<policies<geometry::planar_1d>, M> s(o, std::move(b));
+  const auto t0 = s.sum();
+  for (int k = 0; k < 20; ++k) s.step();
+  REQUIRE(s.freeze_events().size() >= 1);
+  const auto& ev = s.freeze_events().front();
+  CHECK(ev.particle == 25);
+  CHECK(ev.t == 0.0);
+  CHECK(ev.c > o.erode_sound_speed);
+  CHECK(ev.m == Approx(2703.0 * dx));
+  CHECK(s.freeze_events().size() == static_cast<std::size_t>(s.frozen_count()));
+  for (const auto& e : s.freeze_events()) CHECK(e.c > o.erode_sound_speed);  // only what exceeds the bound
+  const auto t1 = s.sum();
+  CHECK(t1.mass + s.frozen_mass() == Approx(t0.mass).epsilon(1e-12));
+  CHECK(t1.energy() + s.frozen_kinetic_energy() + s.frozen_internal_energy() == Approx(t0.energy()).epsilon(1e-3));
+  // The limiting particle of the last step is below the bound.
+  CHECK(s.limit().c <= o.erode_sound_speed);
+  // A bound that is not positive is a named parameter error.
+  sph_options bad;
+  bad.erode_sound_speed = -1.0;
+  CHECK_THROWS_WITH(bad.validate(), Catch::Contains("erode_sound_speed"));
+}

@@ -34,6 +34,74 @@ impact_state impedance_match(const F& flyer, const T& target, real v) {
   return {u, target.hugoniot_pressure_of_up(u), target.shock_speed(u), flyer.shock_speed(v - u)};
 }
 
+/// A state on the principal Hugoniot of an equation of state.
+struct hugoniot_point {
+  real rho;  ///< density [kg/m^3]
+  real e;    ///< specific internal energy above the reference state [J/kg]
+  real p;    ///< pressure [Pa]
+  real c;    ///< bulk sound speed [m/s]
+};
+
+/// The principal Hugoniot state of particle velocity `up` (from rho0, e = 0,
+/// p = 0 at rest) of any EOS that provides `rho0()` and `evaluate(rho, e)`
+/// -> {p, c2}: mass and momentum give up^2 = p (1/rho0 - 1/rho), energy
+/// gives e = p (1/rho0 - 1/rho) / 2 = up^2 / 2. For a trial density the
+/// energy equation is solved by secant iteration; the density is then
+/// bisected until up matches, between rho0 and `rho_max` (default 20 rho0;
+/// an EOS whose Hugoniot has no state of that particle velocity below it
+/// returns the state at rho_max). Used for bounds, not for the verification
+/// (which takes the Us-up form of mie_gruneisen directly): lassig's erosion
+/// bound on the sound speed (sph_options::erode_sound_speed).
+template <class E>
+hugoniot_point hugoniot_state(const E& eos, real up, real rho_max = 0) {
+  const real rho0 = eos.rho0();
+  if (!(rho_max > rho0)) rho_max = 20.0 * rho0;
+  if (!(up > 0.0)) {
+    const auto s = eos.evaluate(rho0, 0.0);
+    return {rho0, 0.0, s.p, std::sqrt(std::max(s.c2, 0.0))};
+  }
+  // e on the Rayleigh line and the energy equation at density rho: e = p(rho, e) x / 2, x = 1/rho0 - 1/rho.
+  auto energy_at = [&](real rho) {
+    const real x = 1.0 / rho0 - 1.0 / rho;
+    auto g = [&](real e) { return e - 0.5 * eos.evaluate(rho, e).p * x; };
+    real e0 = 0.0, e1 = 0.5 * eos.evaluate(rho, 0.0).p * x;
+    real g0 = g(e0), g1 = g(e1);
+    for (int it = 0; it < 50 && g1 != g0 && std::abs(g1) > 1e-12 * (std::abs(e1) + 1.0); ++it) {
+      const real e2 = e1 - g1 * (e1 - e0) / (g1 - g0);
+      e0 = e1, g0 = g1, e1 = e2, g1 = g(e1);
+    }
+    return e1;
+  };
+  real lo = rho0, hi = rho_max;
+  for (int it = 0; it < 200 && hi - lo > 1e-13 * hi; ++it) {
+    const real mid = 0.5 * (lo + hi);
+    const real e = energy_at(mid);
+    // e = up^2 / 2 on the Hugoniot, and e grows with the compression.
+    (e < 0.5 * up * up ? lo : hi) = mid;
+  }
+  const real rho = 0.5 * (lo + hi), e = energy_at(rho);
+  const auto s = eos.evaluate(rho, e);
+  return {rho, e, s.p, std::sqrt(std::max(s.c2, 0.0))};
+}
+
+/// impedance_match for any pair of EOS that provide `rho0()` and
+/// `evaluate(rho, e)`: each side's principal Hugoniot from the jump
+/// conditions (hugoniot_state), the interface velocity by bisection to
+/// 1e-10 relative. Agrees with impedance_match on Us-up EOS (test_flyer_plate).
+template <class F, class T>
+impact_state impedance_match_rh(const F& flyer, const T& target, real v) {
+  real lo = 0.0, hi = v;
+  for (int it = 0; it < 100 && hi - lo > 1e-10 * v; ++it) {
+    const real u = 0.5 * (lo + hi);
+    const real mismatch = hugoniot_state(target, u).p - hugoniot_state(flyer, v - u).p;
+    (mismatch > 0.0 ? hi : lo) = u;
+  }
+  const real u = 0.5 * (lo + hi);
+  const auto ht = hugoniot_state(target, u), hf = hugoniot_state(flyer, v - u);
+  const auto us = [](real rho0, real rho, real up) { return rho > rho0 ? up * rho / (rho - rho0) : 0.0; };
+  return {u, ht.p, us(target.rho0(), ht.rho, u), us(flyer.rho0(), hf.rho, v - u)};
+}
+
 /// Particle-velocity increment of an isentropic release from the state
 /// (rho, e) to zero pressure: Delta u = integral of c drho / rho along the
 /// isentrope de = p drho / rho^2 (the Riemann invariant of a simple

@@ -322,6 +322,21 @@ struct sph_options {
   /// a pressure nothing could relieve and created up to 7x the impact
   /// energy.)
   bool freeze_below_dt_min = false;
+  /// Erosion by sound speed [m/s]: while the particle that limits the time
+  /// step has a sound speed above this, it is frozen exactly as by
+  /// `freeze_below_dt_min` (same accounting, same freeze_events()),
+  /// whatever dt_min is. +inf (default): off. Why a second criterion
+  /// (2026-12-23): a threshold on the time step alone cannot tell the
+  /// spurious states it is meant for from the shock of a fast impact. In
+  /// the Lassig scene at h = 0.15 mm the crack ratchet leaves a few near-axis
+  /// points with a solid at 2.7 rho0 and sound speeds of 35-200 km/s, and
+  /// their steps of 1-4e-10 s hold the run; but at 6591 m/s the shocked
+  /// impactor itself steps at 1.0-1.1e-9 s (c 6-7.6 km/s), so the 1e-9 s
+  /// threshold that served at 2052-3532 m/s eroded 51 mg of sound impactor
+  /// and target material there. No state these materials reach at these
+  /// speeds has a sound speed of tens of km/s, so a bound on c picks the
+  /// spurious points and leaves the shock alone at every speed.
+  real erode_sound_speed = std::numeric_limits<real>::infinity();
   /// Symmetry planes x[axis] = position, modelled by mirrored ghost
   /// particles; the real particles lie on the side x[axis] >= position.
   std::vector<symmetry_plane> symmetry{};
@@ -381,6 +396,7 @@ struct sph_options {
     require_in("sph", "skin", skin, 0.0, 2.0);
     if (!(v_max > 0.0)) require_positive("sph", "v_max", v_max);
     require_in("sph", "dt_min", dt_min, 0.0, 1.0);
+    if (!(erode_sound_speed > 0.0)) require_positive("sph", "erode_sound_speed", erode_sound_speed);
     require_in("sph", "dt_fixed", dt_fixed, 0.0, 1.0);
     if (!(dt_max > 0.0)) require_positive("sph", "dt_max", dt_max);
     require_in("sph", "artificial_stress", artificial_stress, 0.0, 1.0);
@@ -593,6 +609,21 @@ class solver {
   vec<D> frozen_momentum() const noexcept { return frozen_p_; }
   /// Number of frozen particles.
   long frozen_count() const noexcept { return frozen_n_; }
+  /// One particle frozen by `freeze_below_dt_min`: its state when frozen.
+  struct freeze_event {
+    real t = 0;                ///< time [s]
+    real dt = 0;               ///< its CFL time step then [s]
+    std::size_t body = 0;      ///< body index
+    std::size_t particle = 0;  ///< index within the body
+    vec<D> x = vec<D>::Zero(), v = vec<D>::Zero();  ///< position [m], velocity [m/s]
+    real m = 0, rho = 0, c = 0, e = 0;  ///< mass [kg], density [kg/m^3], sound speed [m/s], specific energy [J/kg]
+    /// Density of the solid between open cracks (point materials; else rho) [kg/m^3].
+    real solid_rho = 0;
+    int open_directions = 0;  ///< point materials: normal directions with an open crack (0-3)
+  };
+  /// The particles frozen in this run, in the order they were frozen. Not
+  /// saved in checkpoints: after a restart it holds the events since then.
+  const std::vector<freeze_event>& freeze_events() const noexcept { return freeze_events_; }
   /// Steps whose fixed time step exceeded the CFL limit (dt_fixed only).
   long cfl_exceeded() const noexcept { return cfl_exceeded_; }
   /// Number of particle-stage velocity caps applied so far.
@@ -842,8 +873,9 @@ class solver {
       if (opt_.dt_fixed > dt) ++cfl_exceeded_;
       dt = opt_.dt_fixed;
     }
-    while (opt_.freeze_below_dt_min && std::isfinite(dt) && dt > 0.0 && dt < opt_.dt_min) {
-      freeze(lim.body, lim.particle);
+    while (std::isfinite(dt) && dt > 0.0 &&
+           ((opt_.freeze_below_dt_min && dt < opt_.dt_min) || lim.c > opt_.erode_sound_speed)) {
+      freeze(lim.body, lim.particle, dt);
       rates();  // without the frozen particle's contributions to its neighbours' rates
       lim = limit();
       dt = opt_.dt_fixed > 0.0 ? opt_.dt_fixed : lim.dt;
@@ -1237,13 +1269,20 @@ class solver {
   }
 
   // Freezes particle i of body k (see sph_options::freeze_below_dt_min).
-  void freeze(std::size_t k, std::size_t i) {
+  void freeze(std::size_t k, std::size_t i, real dt_cfl) {
     for_each_body([&](auto& bd, std::size_t kk) {
       if (kk != k) return;
       auto& fz = frozen_[k];
       if (fz.empty()) fz.assign(bd.size(), 0);
       if (fz[i]) return;
       fz[i] = 1;
+      // The state when frozen (solid density and open cracks filled in below for point materials).
+      freeze_event ev{time_, dt_cfl, k, i, bd.x[i], bd.v[i], bd.m[i], bd.rho[i], bd.c[i], bd.e[i], bd.rho[i], 0};
+      if constexpr (std::remove_cvref_t<decltype(bd)>::is_point) {
+        ev.solid_rho = bd.pt[i].solid_density();
+        for (real o : bd.pt[i].open) ev.open_directions += o > 0.0 ? 1 : 0;
+      }
+      freeze_events_.push_back(ev);
       frozen_mass_ += bd.m[i];
       frozen_ke_ += 0.5 * bd.m[i] * bd.v[i].squaredNorm();
       frozen_ie_ += bd.m[i] * bd.e[i];
@@ -2052,6 +2091,7 @@ class solver {
   real frozen_mass_ = 0, frozen_ke_ = 0, frozen_ie_ = 0;
   vec<D> frozen_p_ = vec<D>::Zero();
   long frozen_n_ = 0;
+  std::vector<freeze_event> freeze_events_;
   long steps_ = 0;
   long rhs_evals_ = 0;
   // time_integrator::leapfrog: the bodies' rates are those of the current state's step start.
