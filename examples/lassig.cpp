@@ -154,7 +154,7 @@
 // (15-30 km/s). The shock's own states are the bound's floor: the run
 // computes the planar impedance match of the impactor on the target at v0
 // (each Hugoniot from the jump conditions on its EOS,
-// hvi::measure::impedance_match_rh), the target's point-model wave speed
+// hvi::measure::rh_hugoniot), the target's point-model wave speed
 // and the impactor's bulk-plus-shear speed there
 // (impact_shock_sound_speed_*_mps in the JSON), and refuses a C below 1.25x
 // the larger (exit 1). DM2: 7.5 km/s at 2052 m/s to 10.8 km/s at 6591 and
@@ -361,16 +361,16 @@ measures measure(const S& s, double T, double h, double m_imp, double v0) {
 /// the impactor's bulk plus shear (4G/3rho). The bound of --erode-sound-speed
 /// must lie above both (file comment, "Erosion").
 struct shock_speeds {
-  double target = 0, impactor = 0, up_target = 0;
+  double target = 0, impactor = 0;
 };
 template <class Target>
 shock_speeds impact_shock_sound_speeds(const Target& t, const hvi::cards::metal_sg& imp, double v0) {
-  const auto m = hvi::measure::impedance_match_rh(imp.eos, t.coupling.eos(), v0);
+  const auto m = hvi::measure::impedance_match(hvi::measure::rh_hugoniot{imp.eos}, hvi::measure::rh_hugoniot{t.coupling.eos()}, v0);
   const auto ht = hvi::measure::hugoniot_state(t.coupling.eos(), m.up_target);
   const auto hi = hvi::measure::hugoniot_state(imp.eos, v0 - m.up_target);
   const hvi::strength::thermo_state st{hi.p, hi.rho, imp.T0 + hi.e / imp.cv, 0.0, imp.rho0()};
   const double ci2 = hi.c * hi.c + 4.0 * imp.strength.shear_modulus(st) / (3.0 * hi.rho);
-  return {std::sqrt(t.coupling.wave_speed2(ht.rho, ht.e)), std::sqrt(ci2), m.up_target};
+  return {std::sqrt(t.coupling.wave_speed2(ht.rho, ht.e)), std::sqrt(ci2)};
 }
 
 /// --erode-sound-speed may not reach into the impact's own shock states: its lower limit (file comment, "Erosion").
@@ -383,8 +383,9 @@ int run(const Target& target_mat, const options& o, const hvi::io::json_object& 
   const double h = o.h_mm * 1e-3, T = o.thickness_mm * 1e-3, Rt = o.radius_mm * 1e-3, R = 3.0e-3;
   const auto imp_mat = cards::al1100_o_scaled(o.impactor_strength_scale);
   const shock_speeds cs = impact_shock_sound_speeds(target_mat, imp_mat, o.velocity);
-  if (std::isfinite(o.erode_sound_speed))
-    hvi::require_in("", "erode-sound-speed", o.erode_sound_speed, erode_margin * std::max(cs.target, cs.impactor), 1e8);
+  if (std::isfinite(o.erode_sound_speed))  // off (+inf) unless given; also a restarted run's value
+    hvi::require_in("", "erode-sound-speed", o.erode_sound_speed,
+                    std::max(1e3, erode_margin * std::max(cs.target, cs.impactor)), 1e8);
   body<2, I> imp("impactor", imp_mat);
   body<2, Target> tgt("target", target_mat);
   scene::fill_sphere<geometry::axisymmetric>(imp, vec<2>(-R - 0.5 * h, 0), R, h, vec<2>(o.velocity, 0), h);
@@ -534,7 +535,7 @@ int main(int argc, char** argv) {
                  "--freeze-below-dt-min 1e-9 s x h / 0.15 mm)");
   app.add_flag("--freeze-below-dt-min", o.freeze,
                "freeze particles whose time step falls below --dt-min and go on (erosion; accounted in the report)");
-  auto* erode_c_opt = app.add_option("--erode-sound-speed", o.erode_sound_speed,
+  app.add_option("--erode-sound-speed", o.erode_sound_speed,
                  "erode (freeze, accounted as --freeze-below-dt-min) the particle that limits the time step while "
                  "its sound speed exceeds this [m/s], 1e3-1e8 (default: off)");
   app.add_option("--axisymmetric-form", o.axisymmetric_form,
@@ -587,7 +588,6 @@ int main(int argc, char** argv) {
     if (dt_min_opt->count() == 0 && o.ck.restart.empty())  // a restart file holds its own
       o.dt_min_s = o.freeze ? options::auto_dt_min_s(o.h_mm) : 1e-15;
     hvi::require_in("", "dt-min", o.dt_min_s, 0.0, 1e-6);
-    if (erode_c_opt->count() > 0) hvi::require_in("", "erode-sound-speed", o.erode_sound_speed, 1e3, 1e8);
     return hvi::cards::with_composite_spec(
         o.model,
         [&](auto spec) {

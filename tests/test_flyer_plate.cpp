@@ -68,7 +68,7 @@ TEST_CASE("exact references: the Hugoniot state from Rankine-Hugoniot on any EOS
   }
   // The impedance match on these Hugoniots is the Us-up one: aluminium onto C45 steel at 6 km/s.
   const auto cu = cards::as_hydro(cards::c45());
-  const auto m1 = measure::impedance_match(a.eos, cu.eos, 6000.0), m2 = measure::impedance_match_rh(a.eos, cu.eos, 6000.0);
+  const auto m1 = measure::impedance_match(a.eos, cu.eos, 6000.0), m2 = measure::impedance_match(measure::rh_hugoniot{a.eos}, measure::rh_hugoniot{cu.eos}, 6000.0);
   CHECK(m2.up_target == Approx(m1.up_target).epsilon(1e-8));
   CHECK(m2.pressure == Approx(m1.pressure).epsilon(1e-8));
   CHECK(m2.us_target == Approx(m1.us_target).epsilon(1e-7));

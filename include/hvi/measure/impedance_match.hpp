@@ -50,8 +50,8 @@ struct hugoniot_point {
 /// bisected until up matches, between rho0 and `rho_max` (default 20 rho0;
 /// an EOS whose Hugoniot has no state of that particle velocity below it
 /// returns the state at rho_max). Used for bounds, not for the verification
-/// (which takes the Us-up form of mie_gruneisen directly): lassig's erosion
-/// bound on the sound speed (sph_options::erode_sound_speed).
+/// (which takes the Us-up form of mie_gruneisen directly): lassig's floor for
+/// its erosion bound on the sound speed (sph_options::erode_sound_speed).
 template <class E>
 hugoniot_point hugoniot_state(const E& eos, real up, real rho_max = 0) {
   const real rho0 = eos.rho0();
@@ -84,23 +84,21 @@ hugoniot_point hugoniot_state(const E& eos, real up, real rho_max = 0) {
   return {rho, e, s.p, std::sqrt(std::max(s.c2, 0.0))};
 }
 
-/// impedance_match for any pair of EOS that provide `rho0()` and
-/// `evaluate(rho, e)`: each side's principal Hugoniot from the jump
-/// conditions (hugoniot_state), the interface velocity by bisection to
-/// 1e-10 relative. Agrees with impedance_match on Us-up EOS (test_flyer_plate).
-template <class F, class T>
-impact_state impedance_match_rh(const F& flyer, const T& target, real v) {
-  real lo = 0.0, hi = v;
-  for (int it = 0; it < 100 && hi - lo > 1e-10 * v; ++it) {
-    const real u = 0.5 * (lo + hi);
-    const real mismatch = hugoniot_state(target, u).p - hugoniot_state(flyer, v - u).p;
-    (mismatch > 0.0 ? hi : lo) = u;
+/// The principal Hugoniot of any EOS with `rho0()` and `evaluate(rho, e)`,
+/// from the jump conditions (hugoniot_state), in the form impedance_match
+/// takes: `impedance_match(rh_hugoniot{a}, rh_hugoniot{b}, v)` matches two
+/// such EOS (and agrees with the Us-up match on mie_gruneisen; test_flyer_plate).
+template <class E>
+struct rh_hugoniot {
+  const E& eos;  ///< the equation of state
+  /// Pressure of the Hugoniot state of particle velocity up [Pa].
+  real hugoniot_pressure_of_up(real up) const { return hugoniot_state(eos, up).p; }
+  /// Shock speed of that state, up rho/(rho - rho0) [m/s]; the bulk sound speed at up = 0.
+  real shock_speed(real up) const {
+    const auto h = hugoniot_state(eos, up);
+    return h.rho > eos.rho0() ? up * h.rho / (h.rho - eos.rho0()) : h.c;
   }
-  const real u = 0.5 * (lo + hi);
-  const auto ht = hugoniot_state(target, u), hf = hugoniot_state(flyer, v - u);
-  const auto us = [](real rho0, real rho, real up) { return rho > rho0 ? up * rho / (rho - rho0) : 0.0; };
-  return {u, ht.p, us(target.rho0(), ht.rho, u), us(flyer.rho0(), hf.rho, v - u)};
-}
+};
 
 /// Particle-velocity increment of an isentropic release from the state
 /// (rho, e) to zero pressure: Delta u = integral of c drho / rho along the

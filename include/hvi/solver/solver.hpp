@@ -331,7 +331,7 @@ struct sph_options {
   /// the Lassig scene at h = 0.15 mm the crack ratchet leaves a few near-axis
   /// points with a solid at 2.7 rho0 and sound speeds of 35-200 km/s, and
   /// their steps of 1-4e-10 s hold the run; but at 6591 m/s the shocked
-  /// impactor itself steps at 1.0-1.1e-9 s (c 6-7.6 km/s), so the 1e-9 s
+  /// impactor itself steps at 1.0-1.2e-9 s (c 0.3-8.1 km/s), so the 1e-9 s
   /// threshold that served at 2052-3532 m/s eroded 51 mg of sound impactor
   /// and target material there. No state these materials reach at these
   /// speeds has a sound speed of tens of km/s, so a bound on c picks the
@@ -609,7 +609,7 @@ class solver {
   vec<D> frozen_momentum() const noexcept { return frozen_p_; }
   /// Number of frozen particles.
   long frozen_count() const noexcept { return frozen_n_; }
-  /// One particle frozen by `freeze_below_dt_min`: its state when frozen.
+  /// One particle frozen by `freeze_below_dt_min` or `erode_sound_speed`: its state when frozen.
   struct freeze_event {
     real t = 0;                ///< time [s]
     real dt = 0;               ///< its CFL time step then [s]
@@ -1268,7 +1268,7 @@ class solver {
     }
   }
 
-  // Freezes particle i of body k (see sph_options::freeze_below_dt_min).
+  // Freezes particle i of body k (sph_options::freeze_below_dt_min, erode_sound_speed); dt_cfl is its step.
   void freeze(std::size_t k, std::size_t i, real dt_cfl) {
     for_each_body([&](auto& bd, std::size_t kk) {
       if (kk != k) return;
