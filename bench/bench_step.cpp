@@ -43,6 +43,14 @@
 // sph_options::skin = S/100 (default 0.2): rebuild rate against list length.
 // step_integrator/2D/sg/10000/leapfrog:L repeats it with the midpoint rule
 // (L = 0, the default) and the leapfrog (L = 1, sph_options::integrator).
+// step_neighbours/axi/sg/graded/per_particle:P is the 2D axisymmetric scene
+// with its plate on a graded lattice (scene::fill_plate_graded: spacing dx =
+// 0.05 mm out to r = 3 mm, then zones 1.25x coarser up to 4 dx; the
+// projectile at dx), with one search radius from the largest h (P = 0,
+// neighbour_radius::uniform) and per-particle radii (P = 1, the default):
+// the same states bit for bit, and the cost of the longer lists. Its
+// list_entries_per_particle counter is the lists' length (candidates, self
+// included), nbrs_per_particle the true neighbours.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -195,6 +203,37 @@ void BM_step_integrator(benchmark::State& st) {
   step_impl<G, Strength>(st, opt);
 }
 
+/// One step of the graded axisymmetric scene (file comment) with
+/// neighbour_radius range(0) (0: uniform, 1: per_particle).
+void BM_step_neighbours(benchmark::State& st) {
+  using M = cards::metal_sg;
+  using geom = geometry::axisymmetric;
+  const real dx = 0.05e-3;
+  body<2, M> proj("projectile", cards::al2024_t4()), plate("plate", cards::al6061_t6());
+  scene::fill_plate_graded(plate, -4e-3, 4e-3, 10e-3, dx, 1.2 * dx, scene::grading{3e-3, 1.25, 4, 4 * dx});
+  scene::fill_plate<geom>(proj, 0.0, 4e-3, 2e-3, dx, 1.2 * dx);
+  for (auto& v : proj.v) v = vec<2>(-impact_speed, 0.0);
+  sph_options opt;
+  opt.neighbours = st.range(0) != 0 ? neighbour_radius::per_particle : neighbour_radius::uniform;
+  solver<policies<geom>, M, M> s(opt, std::move(proj), std::move(plate));
+  for (int k = 0; k < 2; ++k) s.step();
+  std::size_t n = 0;
+  s.for_each_body([&](const auto& bd, std::size_t) { n += bd.size(); });
+  const double pairs0 = count_pairs(s);
+  double entries = 0;
+  for (auto _ : st) {
+    const real dt = s.step();
+    benchmark::DoNotOptimize(dt);
+    entries += static_cast<double>(s.neighbour_entries());
+  }
+  const double steps = static_cast<double>(st.iterations());
+  st.counters["N"] = static_cast<double>(n);
+  st.counters["particle_steps_per_s"] = benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate);
+  st.counters["nbrs_per_particle"] = 0.5 * (pairs0 + count_pairs(s)) / static_cast<double>(n);
+  st.counters["list_entries_per_particle"] = entries / steps / static_cast<double>(n);
+  st.counters["t_end_us"] = s.time() * 1e6;  // the same in both modes: the same states
+}
+
 /// Registers step/<geom>/<model>/N with a fixed, even number of steps per N
 /// (about `work` particle-steps, at least `min_steps`).
 template <int G, bool Strength>
@@ -242,6 +281,14 @@ int main(int argc, char** argv) {
   // The integrators in one run: step_integrator/2D/sg/10000/leapfrog:0|1
   // (midpoint: 2 rate evaluations per step; leapfrog: 1).
   variants("step_integrator/2D/sg", BM_step_integrator<2, true>, "leapfrog", {0, 1});
+  // Neighbour-list radius on a graded lattice: step_neighbours/axi/sg/graded/per_particle:0|1.
+  for (long p : {0L, 1L})
+    benchmark::RegisterBenchmark("step_neighbours/axi/sg/graded", BM_step_neighbours)
+        ->Arg(p)
+        ->ArgName("per_particle")
+        ->Iterations(40)
+        ->UseRealTime()
+        ->Unit(benchmark::kMillisecond);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

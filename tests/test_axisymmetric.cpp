@@ -315,6 +315,89 @@ TEST_CASE("neighbour skin changes the cost, not the result", "[checkpoint][axisy
 }
 
 
+TEST_CASE("graded plate: mass, thickness and radius of the disc, zones coarsening by the growth factor", "[axisymmetric][scene]") {
+  using M = cards::metal_sg;
+  const double dx = 0.15e-3, T = 15e-3, R = 40e-3;
+  body<2, M> t("plate", cards::al6061_t6());
+  double r_out = 0, s_out = 0;
+  const scene::grading g{10e-3, 1.25, 4, 4 * dx};
+  const std::size_t n = scene::fill_plate_graded(t, 0.0, T, R, dx, dx, g, &r_out, &s_out);
+  REQUIRE(n == t.size());
+  // Outer radius within half the outer spacing of R; the outer spacing is the cap (15 mm / 25 rows).
+  CHECK(std::abs(r_out - R) <= 0.5 * s_out);
+  CHECK(s_out == Approx(0.6e-3).epsilon(1e-12));
+  // The ring masses sum to the disc of radius r_out: 2 pi r s^2 per particle is exact for rings of width s.
+  double mass = 0;
+  for (double m : t.m) mass += m;
+  CHECK(mass == Approx(std::numbers::pi * r_out * r_out * T * t.mat.rho0()).epsilon(1e-9));
+  // Every particle's h is its spacing (h = dx here); the fine zone keeps dx out to 10.05 mm (67 rings), and
+  // each zone's spacing is T over a whole number of rows, at most growth x the previous one (after rounding to
+  // whole rows, within 3%).
+  std::vector<double> spacings;
+  double fine_edge = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t.h[i] == dx) fine_edge = std::max(fine_edge, t.x[i][1] + 0.5 * dx);
+    if (spacings.empty() || t.h[i] != spacings.back()) spacings.push_back(t.h[i]);
+  }
+  std::sort(spacings.begin(), spacings.end());
+  spacings.erase(std::unique(spacings.begin(), spacings.end()), spacings.end());
+  CHECK(fine_edge == Approx(67 * dx).epsilon(1e-12));
+  REQUIRE(spacings.size() >= 5);
+  for (std::size_t k = 1; k < spacings.size(); ++k) {
+    CHECK(spacings[k] / spacings[k - 1] <= 1.25 * 1.03);
+    CHECK(std::abs(T / spacings[k] - std::round(T / spacings[k])) < 1e-9);
+  }
+  // Far fewer particles than the uniform lattice (100 x 267 = 26 700), and no two closer than half the finer
+  // of their spacings (the seams between zones do not overlap).
+  CHECK(n < 10000);
+  neighbour::kdtree_search<2> tree;
+  tree.build(t.x);
+  neighbour::csr_list nb;
+  tree.query(t.x, 0.6 * 4 * dx, nb);
+  double worst = 1e9;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    for (auto j : nb[i])
+      if (j != i) worst = std::min(worst, (t.x[i] - t.x[j]).norm() / std::min(t.h[i], t.h[j]));
+  CHECK(worst >= 0.5);
+  // Bad gradings are refused, naming the parameter.
+  body<2, M> u("plate", cards::al6061_t6());
+  CHECK_THROWS_AS(scene::fill_plate_graded(u, 0.0, T, R, dx, dx, scene::grading{10e-3, 2.5, 4, 4 * dx}), parameter_error);
+  CHECK_THROWS_AS(scene::fill_plate_graded(u, 0.0, T, R, dx, dx, scene::grading{10e-3, 1.25, 4, 0.5 * dx}), parameter_error);
+}
+
+TEST_CASE("per-particle neighbour radii give the uniform radius' results", "[checkpoint][axisymmetric]") {
+  // A fine projectile (h = dx) on a plate at twice the spacing (h = 2 dx):
+  // with the uniform radius every particle searches support x 2 dx + skin,
+  // with per-particle radii the projectile's only support x dx + skin. Both
+  // lists hold every interacting pair and the pair loops filter by the
+  // pair's own support, so the state must agree bit for bit, while the
+  // per-particle lists are much shorter.
+  using M = cards::metal_sg;
+  const double dx = 0.2e-3;
+  auto run = [&](neighbour_radius mode) {
+    body<2, M> p("projectile", cards::al2024_t4()), t("plate", cards::al6061_t6());
+    scene::fill_sphere<geometry::axisymmetric>(p, vec<2>(-1.2e-3 - 0.5 * dx, 0), 1.2e-3, dx, vec<2>(6000.0, 0), dx);
+    scene::fill_plate<geometry::axisymmetric>(t, 0.0, 1.6e-3, 6.4e-3, 2 * dx, 2 * dx);
+    sph_options o;
+    o.neighbours = mode;
+    o.pairs = pair_loop::symmetric;
+    solver<policies<geometry::axisymmetric>, M, M> s(o, std::move(p), std::move(t));
+    std::size_t entries = 0;
+    for (int k = 0; k < 150; ++k) {
+      s.step();
+      entries += s.neighbour_entries();
+    }
+    return std::make_tuple(s.get<0>().x, s.get<1>().x, s.get<1>().e, s.time(), entries);
+  };
+  const auto u = run(neighbour_radius::uniform), q = run(neighbour_radius::per_particle);
+  CHECK(std::get<3>(u) == std::get<3>(q));  // same steps: same limiting particle every time
+  CHECK(std::get<0>(u) == std::get<0>(q));
+  CHECK(std::get<1>(u) == std::get<1>(q));
+  CHECK(std::get<2>(u) == std::get<2>(q));
+  INFO("list entries summed over the steps: uniform " << std::get<4>(u) << ", per-particle " << std::get<4>(q));
+  CHECK(std::get<4>(q) < 0.75 * std::get<4>(u));
+}
+
 TEST_CASE("axisymmetric: axial momentum is kept when the stress has shear (the axial hoop term)", "[axisymmetric][conservation]") {
   // (div sigma)_z = d_z s_zz + d_r s_rz + s_rz / r: the last term is what the
   // planar SPH sum over ring cross-sections misses. Without it a 2 mm sphere

@@ -55,3 +55,23 @@ TEST_CASE("debris-cloud features follow their documented definitions", "[measure
   CHECK(f.v910_radial == 2000.0);  // the ring, not the stray particle
   CHECK(f.r910 == 10e-3);
 }
+
+TEST_CASE("fragments with a linking length per particle: linked within the larger of the two", "[measure]") {
+  std::vector<vec<2>> x;
+  std::vector<double> m, l;
+  // A fine row (spacing 1, linking 1.5) and a coarse row (spacing 3, linking 4.5), 3 apart: the coarse
+  // particles link to each other and to the fine row's end; with 1.5 for all they fall apart.
+  for (int i = 0; i < 10; ++i) x.emplace_back(i, 0.0), m.push_back(1.0), l.push_back(1.5);
+  for (int i = 0; i < 5; ++i) x.emplace_back(12.0 + 3 * i, 0.0), m.push_back(9.0), l.push_back(4.5);
+  x.emplace_back(50.0, 0.0), m.push_back(9.0), l.push_back(4.5);  // 12 + 3*4 = 24 .. 50: a gap of 26
+  const auto f = measure::find_fragments<2>(x, m, std::span<const double>(l));
+  REQUIRE(f.count() == 2);
+  CHECK(f.mass[0] == 10.0 + 45.0);
+  CHECK(f.label.back() == 1);
+  CHECK(measure::find_fragments<2>(x, m, 1.5).count() == 7);  // 1 fine row + 6 lone coarse particles
+  // Equal linking lengths give the uniform overload's fragments.
+  std::vector<double> same(x.size(), 3.0);
+  CHECK(measure::find_fragments<2>(x, m, std::span<const double>(same)).label == measure::find_fragments<2>(x, m, 3.0).label);
+  std::vector<double> short_l(3, 1.0);
+  CHECK_THROWS_AS(measure::find_fragments<2>(x, m, std::span<const double>(short_l)), parameter_error);
+}

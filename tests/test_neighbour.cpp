@@ -682,3 +682,140 @@ TEST_CASE("verlet lists: restart from the state is bit-identical", "[neighbour][
   CHECK(b.update(x, cutoff));
   CHECK(b.rebuilds() == 1);
 }
+
+// ---------------------------------------------------------------------------
+// Per-particle radii (2026-12-23): the searches' per-query radius and the
+// Verlet lists' per-particle mode, whose lists are the symmetric union
+// "j in i's list iff |x_i - x_j| <= max(rho_i, rho_j)".
+
+namespace {
+/// Brute-force expectation of the per-particle mode's lists: all j with
+/// |x_i - x_j| <= max(rho_i, rho_j), computed independently of the code
+/// under test (a plain double loop over all pairs).
+template <int D>
+csr_list union_neighbours(const points_t<D>& x, const std::vector<real>& rho) {
+  csr_list out;
+  out.offsets.push_back(0);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    for (std::size_t j = 0; j < x.size(); ++j) {
+      const real r = std::max(rho[i], rho[j]);
+      if (hvi::neighbour::detail::within<D>(x[i], x[j], r * r) || hvi::neighbour::detail::within<D>(x[j], x[i], r * r))
+        out.indices.push_back(static_cast<std::uint32_t>(j));
+    }
+    out.offsets.push_back(out.indices.size());
+  }
+  return out;
+}
+}  // namespace
+
+TEMPLATE_TEST_CASE("per-query radii: the KD tree equals the brute force", "[neighbour]", dim1, dim2, dim3) {
+  constexpr int D = TestType::value;
+  const auto x = random_points<D>(700, 0.0, 1.0, 70u + D);
+  rng r(71u + D);
+  std::vector<real> radii(x.size());
+  const real base = D == 1 ? 0.002 : (D == 2 ? 0.03 : 0.08);
+  for (auto& q : radii) q = base * (r.uniform() < 0.2 ? 4.0 : 1.0) * r.uniform(0.5, 1.5);
+  radii[5] = 0.0;  // only itself
+  kdtree_search<D> kd;
+  brute_force_search<D> bf;
+  kd.build(x);
+  bf.build(x);
+  csr_list a, b;
+  kd.query(x, std::span<const real>(radii), a);
+  bf.query(x, std::span<const real>(radii), b);
+  CHECK(first_difference(a, b) == -1);
+  check_structure(a, x.size(), x.size());
+  REQUIRE(a[5].size() == 1);
+  CHECK(a[5][0] == 5);
+  // A query with radius rho_i lists the points within rho_i and no others
+  // (pairs within 1e-12 of the boundary are left to the shared predicate).
+  std::size_t mismatches = 0;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    for (std::size_t j = 0; j < x.size(); ++j) {
+      const bool in = std::ranges::binary_search(a[i], static_cast<std::uint32_t>(j));
+      const real d = (x[i] - x[j]).norm();
+      if (d < radii[i] * (1 - 1e-12)) mismatches += in ? 0 : 1;
+      if (d > radii[i] * (1 + 1e-12)) mismatches += in ? 1 : 0;
+    }
+  CHECK(mismatches == 0);
+  // Bad radii are refused, naming the problem.
+  std::vector<real> short_radii(3, 0.1), negative = radii;
+  negative[7] = -1.0;
+  CHECK_THROWS_AS(kd.query(x, std::span<const real>(short_radii), a), std::invalid_argument);
+  CHECK_THROWS_AS(bf.query(x, std::span<const real>(negative), b), std::invalid_argument);
+}
+
+TEMPLATE_TEST_CASE("verlet lists, per-particle radii: symmetric union, rebuilds on the smallest margin, supersets",
+                   "[neighbour][verlet]", dim1, dim2, dim3) {
+  constexpr int D = TestType::value;
+  const real base = D == 1 ? 0.002 : (D == 2 ? 0.03 : 0.08);
+  constexpr real skin_ratio = 0.25;
+  auto x = random_points<D>(500, 0.0, 1.0, 80u + D);
+  rng r(81u + D);
+  // A fine and a coarse population (cutoffs 1 and 3 x base), as an SPH
+  // lattice graded coarser away from the axis.
+  std::vector<real> cut(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) cut[i] = (x[i][0] < 0.5 ? 1.0 : 3.0) * base;
+  verlet_lists<D> v;
+  points_t<D> ref;
+  std::vector<real> rho;
+  const real step = 0.03 * skin_ratio * base;
+  std::size_t expected = 0;
+  for (int s = 0; s < 120; ++s) {
+    // Independent expectation: a particle moved more than half of the
+    // smallest margin rho_k - cut_k since the last build.
+    bool expect = ref.empty();
+    if (!expect) {
+      real margin = std::numeric_limits<real>::infinity(), dmax = 0;
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        margin = std::min(margin, rho[i] - cut[i]);
+        dmax = std::max(dmax, (x[i] - ref[i]).norm());
+      }
+      expect = dmax > margin / 2;
+    }
+    const bool rebuilt = v.update(x, std::span<const real>(cut), skin_ratio);
+    INFO("step " << s);
+    REQUIRE(rebuilt == expect);
+    if (rebuilt) {
+      ++expected;
+      ref = x;
+      rho.resize(x.size());
+      for (std::size_t i = 0; i < x.size(); ++i) rho[i] = cut[i] * (1 + skin_ratio);
+      REQUIRE(first_difference(v.lists(), union_neighbours<D>(x, rho)) == -1);
+      CHECK(v.list_radius() == Approx(*std::max_element(cut.begin(), cut.end()) * (1 + skin_ratio)).epsilon(1e-14));
+    }
+    // Every SPH pair (within (cut_i + cut_j)/2 now) is in the lists.
+    bool complete = true;
+    for (std::size_t i = 0; i < x.size() && complete; ++i)
+      for (std::size_t j = 0; j < x.size(); ++j)
+        if ((x[i] - x[j]).norm() <= 0.5 * (cut[i] + cut[j]) &&
+            !std::ranges::binary_search(v.lists()[i], static_cast<std::uint32_t>(j))) {
+          complete = false;
+          break;
+        }
+    REQUIRE(complete);
+    for (auto& p : x)
+      for (int k = 0; k < D; ++k) p[k] += step * r.uniform(-1, 1);
+    // Smoothing lengths change too: a grown cutoff uses up margin.
+    for (std::size_t i = 0; i < cut.size(); i += 7) cut[i] *= 1.002;
+  }
+  CHECK(v.rebuilds() == expected);
+  CHECK(v.rebuilds() > 2);
+  CHECK(v.rebuilds() < 60u);
+
+  // With equal cutoffs the per-particle lists are the uniform ones.
+  std::vector<real> equal(x.size(), base);
+  verlet_lists<D> uni(base * skin_ratio), per;
+  uni.update(x, base);
+  per.update(x, std::span<const real>(equal), skin_ratio);
+  CHECK(first_difference(uni.lists(), per.lists()) == -1);
+
+  // The state restores bit-identically (the radii are part of it).
+  verlet_lists<D> back;
+  back.restore(v.state());
+  CHECK(back.lists() == v.lists());
+  CHECK(back.state() == v.state());
+  // A cutoff array of the wrong length is refused.
+  std::vector<real> wrong(3, base);
+  CHECK_THROWS_AS(v.update(x, std::span<const real>(wrong), skin_ratio), std::invalid_argument);
+}

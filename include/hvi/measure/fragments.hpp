@@ -25,14 +25,11 @@ struct fragments {
   std::size_t count() const noexcept { return mass.size(); }
 };
 
-/// Friends-of-friends fragment identification: particles closer than
-/// `linking_length` (inclusive) belong to the same fragment, transitively.
-/// A linking length of about 1.5 particle spacings joins a lattice and
-/// separates pieces with a gap of one spacing or more. Ties in mass are
-/// ordered by the lowest particle index, so labels are deterministic.
-template <int D>
-fragments find_fragments(std::span<const vec<D>> x, std::span<const real> m, real linking_length) {
-  require_positive("fragments", "linking_length", linking_length);
+namespace detail {
+// Friends-of-friends over the links of `query(tree, nb)` (one-sided lists
+// are enough: the union-find joins a pair found from either side).
+template <int D, class Query>
+fragments fragments_from(std::span<const vec<D>> x, std::span<const real> m, const Query& query) {
   if (x.size() != m.size())
     throw parameter_error("fragments.m", "parameter fragments.m has " + std::to_string(m.size()) +
                                              " entries for " + std::to_string(x.size()) + " positions");
@@ -46,7 +43,7 @@ fragments find_fragments(std::span<const vec<D>> x, std::span<const real> m, rea
   neighbour::kdtree_search<D> tree;
   tree.build(x);
   neighbour::csr_list nb;
-  tree.query(x, linking_length, nb);
+  query(tree, nb);
   for (std::size_t i = 0; i < n; ++i)
     for (std::uint32_t j : nb[i]) {
       const auto a = find(static_cast<std::uint32_t>(i)), b = find(j);
@@ -68,6 +65,37 @@ fragments find_fragments(std::span<const vec<D>> x, std::span<const real> m, rea
   f.label.resize(n);
   for (std::size_t i = 0; i < n; ++i) f.label[i] = rank[find(static_cast<std::uint32_t>(i))];
   return f;
+}
+}  // namespace detail
+
+/// Friends-of-friends fragment identification: particles closer than
+/// `linking_length` (inclusive) belong to the same fragment, transitively.
+/// A linking length of about 1.5 particle spacings joins a lattice and
+/// separates pieces with a gap of one spacing or more. Ties in mass are
+/// ordered by the lowest particle index, so labels are deterministic.
+template <int D>
+fragments find_fragments(std::span<const vec<D>> x, std::span<const real> m, real linking_length) {
+  require_positive("fragments", "linking_length", linking_length);
+  return detail::fragments_from(x, m, [&](neighbour::kdtree_search<D>& tree, neighbour::csr_list& nb) {
+    tree.query(x, linking_length, nb);
+  });
+}
+
+/// Friends-of-friends with a linking length per particle: i and j belong to
+/// the same fragment when |x_i - x_j| <= max(l_i, l_j), transitively. For a
+/// lattice whose spacing varies (scene::fill_plate_graded), with l_i about
+/// 1.5 of particle i's own spacing; with all l_i equal it is the overload
+/// above exactly.
+template <int D>
+fragments find_fragments(std::span<const vec<D>> x, std::span<const real> m, std::span<const real> linking_lengths) {
+  if (linking_lengths.size() != x.size())
+    throw parameter_error("fragments.linking_lengths", "parameter fragments.linking_lengths has " +
+                                                            std::to_string(linking_lengths.size()) + " entries for " +
+                                                            std::to_string(x.size()) + " positions");
+  for (real l : linking_lengths) require_positive("fragments", "linking_length", l);
+  return detail::fragments_from(x, m, [&](neighbour::kdtree_search<D>& tree, neighbour::csr_list& nb) {
+    tree.query(x, linking_lengths, nb);
+  });
 }
 
 /// Mass-weighted percentile q in [0, 1] of values `v` with weights `m`: the

@@ -40,11 +40,34 @@ class brute_force_search {
   /// \throws std::invalid_argument if radius is negative or NaN.
   void query(std::span<const vec<D>> queries, real radius, csr_list& out) const {
     const real r2 = detail::checked_radius_squared(radius);
+    query_squared(queries, [r2](std::size_t) noexcept { return r2; }, out);
+  }
+
+  /// Per-query radii: for every query q_i, the sorted indices of all points
+  /// p with |p - q_i| <= radii[i] (inclusive). Parallel over queries.
+  /// \throws std::invalid_argument if radii and queries differ in length or a
+  ///         radius is negative or NaN.
+  void query(std::span<const vec<D>> queries, std::span<const real> radii, csr_list& out) const {
+    detail::check_radii(queries.size(), radii);
+    query_squared(queries, [radii](std::size_t i) noexcept { return radii[i] * radii[i]; }, out);
+  }
+
+  /// Number of points of the last `build`.
+  [[nodiscard]] std::size_t size() const noexcept { return points_.size(); }
+
+  /// The copy of the points taken by the last `build`.
+  [[nodiscard]] std::span<const vec<D>> points() const noexcept { return points_; }
+
+ private:
+  // The one search of both queries: squared radius r2_of(i) for query i.
+  template <class R2>
+  void query_squared(std::span<const vec<D>> queries, const R2& r2_of, csr_list& out) const {
     const vec<D>* const pts = points_.data();
     const std::size_t np = points_.size();
     detail::fill_csr(queries.size(), out,
                      [&](std::size_t qi, std::uint32_t* dst, std::size_t cap) noexcept {
                        const vec<D>& q = queries[qi];
+                       const real r2 = r2_of(qi);
                        std::size_t n = 0;
                        // Ascending j, so each list comes out sorted.
                        for (std::size_t j = 0; j < np; ++j) {
@@ -57,13 +80,6 @@ class brute_force_search {
                      });
   }
 
-  /// Number of points of the last `build`.
-  [[nodiscard]] std::size_t size() const noexcept { return points_.size(); }
-
-  /// The copy of the points taken by the last `build`.
-  [[nodiscard]] std::span<const vec<D>> points() const noexcept { return points_; }
-
- private:
   std::vector<vec<D>> points_;
 };
 

@@ -169,26 +169,17 @@ class kdtree_search {
   /// \throws std::invalid_argument if radius is negative or NaN.
   void query(std::span<const vec<D>> queries, real radius, csr_list& out) const {
     const real r2 = detail::checked_radius_squared(radius);
-    const real prune2 = detail::pruning_bound_squared(r2);
-    const tree_t* const tree = (cloud_ && !cloud_->points.empty()) ? tree_.get() : nullptr;
-    const std::vector<vec<D>>* const pts = cloud_ ? &cloud_->points : nullptr;
-    // eps = 0 (exact search); sorting by distance is irrelevant for a custom
-    // result set, we sort by index ourselves.
-    const nanoflann::SearchParams params(32, 0.0f, false);
-    detail::fill_csr(queries.size(), out,
-                     [&](std::size_t qi, std::uint32_t* dst, std::size_t cap) noexcept {
-                       if (tree == nullptr) return std::size_t{0};
-                       const vec<D>& q = queries[qi];
-                       detail::inclusive_radius_result<D> result(*pts, q, r2, prune2, dst, cap);
-                       // nanoflann radius search: with the L2_Simple metric all
-                       // distances are SQUARED -- the radius it prunes with is
-                       // result.worstDist() == prune2, a squared length (not
-                       // `radius`), and the distance passed to addPoint is squared.
-                       tree->radiusSearchCustomCallback(q.data(), result, params);
-                       const std::size_t n = result.size();
-                       if (cap > 0) std::sort(dst, dst + std::min(n, cap));
-                       return n;
-                     });
+    query_squared(queries, [r2](std::size_t) noexcept { return r2; }, out);
+  }
+
+  /// Per-query radii: for every query q_i, the sorted indices of all points
+  /// p with |p - q_i| <= radii[i] (inclusive, the same predicate as above).
+  /// Parallel over queries with OpenMP; thread-safe on a const object.
+  /// \throws std::invalid_argument if radii and queries differ in length or a
+  ///         radius is negative or NaN.
+  void query(std::span<const vec<D>> queries, std::span<const real> radii, csr_list& out) const {
+    detail::check_radii(queries.size(), radii);
+    query_squared(queries, [radii](std::size_t i) noexcept { return radii[i] * radii[i]; }, out);
   }
 
   /// Number of points of the last `build` (0 if never built).
@@ -203,6 +194,31 @@ class kdtree_search {
   [[nodiscard]] std::size_t leaf_max_size() const noexcept { return leaf_max_size_; }
 
  private:
+  // The one search of both queries: squared radius r2_of(i) for query i.
+  template <class R2>
+  void query_squared(std::span<const vec<D>> queries, const R2& r2_of, csr_list& out) const {
+    const tree_t* const tree = (cloud_ && !cloud_->points.empty()) ? tree_.get() : nullptr;
+    const std::vector<vec<D>>* const pts = cloud_ ? &cloud_->points : nullptr;
+    // eps = 0 (exact search); sorting by distance is irrelevant for a custom
+    // result set, we sort by index ourselves.
+    const nanoflann::SearchParams params(32, 0.0f, false);
+    detail::fill_csr(queries.size(), out,
+                     [&](std::size_t qi, std::uint32_t* dst, std::size_t cap) noexcept {
+                       if (tree == nullptr) return std::size_t{0};
+                       const vec<D>& q = queries[qi];
+                       const real r2 = r2_of(qi);
+                       detail::inclusive_radius_result<D> result(*pts, q, r2, detail::pruning_bound_squared(r2), dst, cap);
+                       // nanoflann radius search: with the L2_Simple metric all
+                       // distances are SQUARED -- the radius it prunes with is
+                       // result.worstDist() (the pruning bound), a squared length,
+                       // and the distance passed to addPoint is squared.
+                       tree->radiusSearchCustomCallback(q.data(), result, params);
+                       const std::size_t n = result.size();
+                       if (cap > 0) std::sort(dst, dst + std::min(n, cap));
+                       return n;
+                     });
+  }
+
   using cloud_t = detail::kd_point_cloud<D>;
   using metric_t = nanoflann::L2_Simple_Adaptor<real, cloud_t, real, std::uint32_t>;
   using tree_t = nanoflann::KDTreeSingleIndexAdaptor<metric_t, cloud_t, D, std::uint32_t>;

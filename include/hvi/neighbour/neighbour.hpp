@@ -29,6 +29,7 @@
 #include <numeric>
 #include <span>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #ifdef _OPENMP
@@ -121,6 +122,16 @@ template <int D>
 [[nodiscard]] inline real checked_radius_squared(real radius) {
   if (!(radius >= 0)) throw std::invalid_argument("hvi::neighbour: search radius must be >= 0");
   return radius * radius;
+}
+
+/// Validates per-query radii: one per query, each >= 0 (+inf accepted).
+/// \throws std::invalid_argument otherwise.
+inline void check_radii(std::size_t n_queries, std::span<const real> radii) {
+  if (radii.size() != n_queries)
+    throw std::invalid_argument("hvi::neighbour: " + std::to_string(radii.size()) + " radii for " +
+                                std::to_string(n_queries) + " queries");
+  for (real r : radii)
+    if (!(r >= 0)) throw std::invalid_argument("hvi::neighbour: search radius must be >= 0");
 }
 
 /// Refuses point sets whose indices do not fit the `std::uint32_t` of

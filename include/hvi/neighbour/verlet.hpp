@@ -6,8 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <numeric>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -36,6 +38,9 @@ struct verlet_state {
   real build_skin = 0;
   /// Skin that the next build will use (see `verlet_lists::set_skin`).
   real skin = 0;
+  /// Per-particle list radii of the last build (the per-particle mode of
+  /// `verlet_lists::update`); empty in the uniform mode.
+  std::vector<real> radii;
   /// Number of builds so far.
   std::size_t rebuilds = 0;
   /// Whether the lists are valid for `reference_positions` (false before the
@@ -96,6 +101,7 @@ class verlet_lists {
     check_length(cutoff, "cutoff");
     if (!needs_rebuild(x, cutoff)) return false;
     state_.reference_positions.assign(x.begin(), x.end());
+    state_.radii.clear();
     state_.cutoff = cutoff;
     state_.build_skin = state_.skin;
     state_.built = false;  // stays false if the build below throws
@@ -104,9 +110,67 @@ class verlet_lists {
     return true;
   }
 
+  /// Per-particle mode: particle i interacts with j within (cutoffs[i] +
+  /// cutoffs[j])/2 (an SPH pair within the support of h_ij = (h_i + h_j)/2),
+  /// and the lists are built with the radius rho_i = cutoffs[i] (1 +
+  /// skin_ratio) of each particle and then made symmetric: j is in i's list
+  /// (and i in j's) iff |x_i - x_j| <= max(rho_i, rho_j) at the build. A
+  /// needed pair is within max(cutoff_i, cutoff_j) now, so it is in the
+  /// lists as long as every particle moved less than half the smallest
+  /// margin min_k (rho_k - cutoffs_k), the same argument as the uniform
+  /// mode's (the class documentation), particle by particle. Why
+  /// (2026-12-23): with one radius from the largest smoothing length, a few
+  /// expanded debris particles (h = 2 h0 in the Lassig runs) or a coarse
+  /// outer zone of a graded lattice (h = 4 h0) multiplied every fine
+  /// particle's search area by 4 to 16. Rebuilds as `update` does; the
+  /// lists, and so every result computed from them after the distance
+  /// filter, are those of the uniform mode whenever all cutoffs are equal.
+  /// \throws std::invalid_argument if cutoffs and x differ in length, for a
+  ///         negative or non-finite cutoff or skin_ratio.
+  bool update(std::span<const vec<D>> x, std::span<const real> cutoffs, real skin_ratio)
+    requires requires(const Search& s, std::span<const vec<D>> q, std::span<const real> r, csr_list& o) {
+      s.query(q, r, o);
+    }
+  {
+    check_length(skin_ratio, "skin_ratio");
+    if (cutoffs.size() != x.size())
+      throw std::invalid_argument("hvi::neighbour::verlet_lists: " + std::to_string(cutoffs.size()) +
+                                  " cutoffs for " + std::to_string(x.size()) + " particles");
+    real cmax = 0;
+    for (real c : cutoffs) {
+      check_length(c, "cutoff");
+      cmax = std::max(cmax, c);
+    }
+    if (!needs_rebuild(x, cutoffs)) return false;
+    state_.reference_positions.assign(x.begin(), x.end());
+    state_.radii.resize(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) state_.radii[i] = cutoffs[i] * (real(1) + skin_ratio);
+    state_.cutoff = cmax;
+    state_.build_skin = cmax * skin_ratio;
+    state_.built = false;
+    rebuild_lists();
+    ++state_.rebuilds;
+    return true;
+  }
+
+  /// Whether the per-particle `update(x, cutoffs, skin_ratio)` would rebuild.
+  [[nodiscard]] bool needs_rebuild(std::span<const vec<D>> x, std::span<const real> cutoffs) const {
+    if (!state_.built || x.size() != state_.reference_positions.size() || state_.radii.size() != x.size() ||
+        cutoffs.size() != x.size())
+      return true;
+    real margin = std::numeric_limits<real>::infinity();
+    for (std::size_t i = 0; i < x.size(); ++i) margin = std::min(margin, state_.radii[i] - cutoffs[i]);
+    if (!(margin >= 0)) return true;
+    const real half = real(0.5) * margin;
+    const real limit2 = half * half;
+    const vec<D>* const ref = state_.reference_positions.data();
+    if (relative_) return moved_apart(x, ref, limit2);
+    return any_beyond(x, ref, vec<D>::Zero(), limit2);
+  }
+
   /// Whether `update(x, cutoff)` would rebuild. Parallel with OpenMP.
   [[nodiscard]] bool needs_rebuild(std::span<const vec<D>> x, real cutoff) const {
-    if (!state_.built || x.size() != state_.reference_positions.size()) return true;
+    if (!state_.built || x.size() != state_.reference_positions.size() || !state_.radii.empty()) return true;
     // The lists hold every pair within R = cutoff_b + skin_b of the last
     // build. A pair now within the (possibly grown) cutoff c was within
     // c + 2 d_max then, so the lists stay complete while
@@ -173,7 +237,8 @@ class verlet_lists {
   /// Cutoff of the last build.
   [[nodiscard]] real build_cutoff() const noexcept { return state_.cutoff; }
 
-  /// Radius of the current lists: cutoff + skin of the last build.
+  /// Radius of the current lists: cutoff + skin of the last build (the
+  /// largest particle radius in the per-particle mode).
   [[nodiscard]] real list_radius() const noexcept { return state_.cutoff + state_.build_skin; }
 
   /// Positions at the last build.
@@ -203,6 +268,9 @@ class verlet_lists {
     check_length(s.cutoff, "cutoff");
     check_length(s.build_skin, "build_skin");
     check_length(s.skin, "skin");
+    if (!s.radii.empty() && s.radii.size() != s.reference_positions.size())
+      throw std::invalid_argument("hvi::neighbour::verlet_lists: radii and reference positions differ in length");
+    for (real r : s.radii) check_length(r, "radius");
     const bool built = s.built;
     s.built = false;
     state_ = std::move(s);
@@ -219,11 +287,57 @@ class verlet_lists {
                                   " must be finite and >= 0");
   }
 
-  /// Builds search and lists from state_ (reference positions, radius).
+  /// Builds search and lists from state_ (reference positions, radius or
+  /// per-particle radii).
   void rebuild_lists() {
-    search_.build(std::span<const vec<D>>(state_.reference_positions));
-    search_.query(std::span<const vec<D>>(state_.reference_positions), list_radius(), lists_);
+    const std::span<const vec<D>> ref(state_.reference_positions);
+    search_.build(ref);
+    if (state_.radii.empty()) {
+      search_.query(ref, list_radius(), lists_);
+    } else {
+      if constexpr (requires(const Search& s, std::span<const vec<D>> q, std::span<const real> r, csr_list& o) {
+                      s.query(q, r, o);
+                    }) {
+        search_.query(ref, std::span<const real>(state_.radii), one_sided_);
+        symmetrize(one_sided_, ref, state_.radii, lists_);
+      } else {
+        throw std::invalid_argument("hvi::neighbour::verlet_lists: the search policy has no per-query radii");
+      }
+    }
     state_.built = true;
+  }
+
+  // The symmetric union of one-sided lists a (j in a[i] iff |x_i - x_j| <=
+  // radii[i]): j joins i's list when i is in a[j] but j is not in a[i], i.e.
+  // when |x_i - x_j| > radii[i] by the very predicate the search applied.
+  // Each extra list comes out sorted (j ascending) and disjoint from a[i], so
+  // a merge gives the sorted union.
+  static void symmetrize(const csr_list& a, std::span<const vec<D>> x, const std::vector<real>& radii, csr_list& out) {
+    const std::size_t n = a.size();
+    std::vector<std::size_t> cnt(n + 1, 0);
+    for (std::size_t j = 0; j < n; ++j)
+      for (std::uint32_t i : a[j])
+        if (!detail::within<D>(x[i], x[j], radii[i] * radii[i])) ++cnt[i + 1];
+    std::partial_sum(cnt.begin(), cnt.end(), cnt.begin());
+    std::vector<std::uint32_t> extra(cnt[n]);
+    std::vector<std::size_t> fill(cnt.begin(), cnt.end() - 1);
+    for (std::size_t j = 0; j < n; ++j)
+      for (std::uint32_t i : a[j])
+        if (!detail::within<D>(x[i], x[j], radii[i] * radii[i])) extra[fill[i]++] = static_cast<std::uint32_t>(j);
+    out.offsets.assign(n + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) out.offsets[i + 1] = out.offsets[i] + a[i].size() + (cnt[i + 1] - cnt[i]);
+    out.indices.resize(out.offsets[n]);
+    const auto nn = static_cast<std::ptrdiff_t>(n);
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) if (nn >= 4096)
+#endif
+    for (std::ptrdiff_t q = 0; q < nn; ++q) {
+      const auto i = static_cast<std::size_t>(q);
+      const auto ai = a[i];
+      std::merge(ai.begin(), ai.end(), extra.begin() + static_cast<std::ptrdiff_t>(cnt[i]),
+                 extra.begin() + static_cast<std::ptrdiff_t>(cnt[i + 1]),
+                 out.indices.begin() + static_cast<std::ptrdiff_t>(out.offsets[i]));
+    }
   }
 
   // The relative criterion: the displacements' bounding box, its centre c,
@@ -263,6 +377,7 @@ class verlet_lists {
   Search search_;
   verlet_state<D> state_;
   csr_list lists_;
+  csr_list one_sided_;  // per-particle mode: the search's one-sided lists before symmetrize
   bool relative_ = false;
 };
 

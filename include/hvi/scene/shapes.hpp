@@ -18,6 +18,7 @@
 /// diameter). Plates have their nominal volume exactly when thickness and
 /// radius are whole numbers of spacings.
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -119,6 +120,81 @@ std::size_t fill_plate(body<D, Material>& b, real x0, real t, real R, real dx, r
         }
     }
   }
+  return b.size() - first;
+}
+
+/// Spacing grading of `fill_plate_graded`: the lattice keeps the fine
+/// spacing dx out to `r_fine`, then coarsens zone by zone, each zone
+/// `rings` rings wide at a spacing `growth` times the previous one (rounded
+/// so that the thickness is a whole number of spacings), up to `dx_max`.
+struct grading {
+  real r_fine = 0;    ///< radius of the fine zone [m] (rounded up to whole spacings dx)
+  real growth = 1.25;  ///< spacing ratio of successive zones, in (1, 2]
+  int rings = 4;       ///< rings per zone, >= 2
+  real dx_max = 0;    ///< largest spacing [m], >= dx
+};
+
+/// An axisymmetric plate (disc) like `fill_plate`, on a lattice graded
+/// coarser away from the axis (see `grading`): zone k has rows x = x0 +
+/// (i + 1/2) s_k, i < t/s_k, and rings r = r_k + (j + 1/2) s_k, each
+/// particle of ring mass 2 pi r rho0 s_k^2 and smoothing length
+/// (h/dx) s_k. The rings continue until the next would reach beyond R, so
+/// the outer radius is R to within half the outer spacing (returned, with
+/// the outer spacing, in `outer_radius` and `outer_spacing`). Why
+/// (2026-12-23, issue 5): the Lassig target at h = 0.15 mm and radius 40 mm
+/// is 26 700 particles, of which the part beyond 10 mm from the axis (three
+/// quarters) only carries the plate's elastic response; the grading is
+/// what the issue's "model no more than the scene needs" allows, and the
+/// study that shows it does not change the measured velocities is in
+/// tests/validation/lassig/graded/README.md. Returns the number of
+/// particles. Zones change the spacing by `growth` <= 2 at a time, so that
+/// the SPH sums across a zone boundary see neighbours of similar size.
+template <int D, class Material>
+std::size_t fill_plate_graded(body<D, Material>& b, real x0, real t, real R, real dx, real h, const grading& g,
+                              real* outer_radius = nullptr, real* outer_spacing = nullptr) {
+  static_assert(D == 2, "fill_plate_graded: axisymmetric (2D) plates only");
+  require_positive(b.name, "thickness", t);
+  require_positive(b.name, "radius", R);
+  require_positive(b.name, "dx", dx);
+  require_positive(b.name, "h", h);
+  require_in(b.name, "grading.growth", g.growth, 1.0 + 1e-9, 2.0);
+  require_in(b.name, "grading.rings", g.rings, 2, 1000);
+  require_in(b.name, "grading.r_fine", g.r_fine, 0.0, R);
+  require_in(b.name, "grading.dx_max", g.dx_max, dx, t);
+  const real rho0 = b.mat.rho0(), hx = h / dx;
+  const std::size_t first = b.size();
+  auto ring = [&](real r, real s) {
+    const long nt = std::lround(t / s);
+    for (long i = 0; i < nt; ++i)
+      b.add(vec<2>(x0 + (static_cast<real>(i) + 0.5) * s, r), vec<2>::Zero(), 2.0 * std::numbers::pi * r * rho0 * s * s,
+            rho0, 0.0, hx * s);
+  };
+  if (std::lround(t / dx) < 1)
+    throw parameter_error(b.name + ".thickness", "parameter " + b.name + ".thickness = " + hvi::detail::fmt(t) +
+                                                     " m is less than one spacing dx = " + hvi::detail::fmt(dx) + " m");
+  const long nf = std::min(static_cast<long>(std::ceil(g.r_fine / dx - 1e-9)), std::lround(R / dx));
+  for (long k = 0; k < nf; ++k) ring((static_cast<real>(k) + 0.5) * dx, dx);
+  real r = static_cast<real>(nf) * dx, s = dx;
+  while (true) {
+    // Next zone's spacing: growth x the last, a whole number of rows, capped.
+    const real target = std::min(g.dx_max, s * g.growth);
+    const real sz = t / static_cast<real>(std::max(1L, std::lround(t / target)));
+    if (r + sz > R + 0.5 * sz) break;
+    s = sz;
+    for (int j = 0; j < g.rings && r + s <= R + 0.5 * s; ++j) {
+      ring(r + 0.5 * s, s);
+      r += s;
+    }
+    if (s >= g.dx_max * (1 - 1e-9)) {  // the last zone goes on to R
+      while (r + s <= R + 0.5 * s) {
+        ring(r + 0.5 * s, s);
+        r += s;
+      }
+      break;
+    }
+  }
+  if (outer_radius) *outer_radius = r;
+  if (outer_spacing) *outer_spacing = s;
   return b.size() - first;
 }
 

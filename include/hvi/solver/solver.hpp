@@ -242,6 +242,29 @@ enum class axisymmetric_form { conservative, area_mass };
 ///    (test "the symmetric pair loop gives the gather loop's rates").
 enum class pair_loop { gather, symmetric };
 
+/// Search radius of the neighbour lists (sph_options::neighbours).
+///  - `per_particle` (default since 2026-12-23): each particle's list radius
+///    is its own kernel support, support x h_i, plus the skin (a fraction
+///    sph_options::skin of h_i), and the lists are the symmetric union
+///    (neighbour::verlet_lists, the per-particle update). A pair interacts
+///    within support x (h_i + h_j)/2 <= support x max(h_i, h_j), so it is
+///    found from its larger-h side.
+///  - `uniform`: one radius for all, support x max h plus skin x max h (the
+///    only form before 2026-12-23).
+/// Both give every interacting pair, and the pair loops keep only those
+/// (the distance filter of pair_chunk::load), so the rates are the same
+/// bit for bit (test "per-particle neighbour radii give the uniform
+/// radius' results"). The one thing that can differ is which particles the
+/// time step treats as isolated (solver::limit): a particle with no
+/// neighbour within the larger uniform radius is isolated in both, one with
+/// neighbours only between its own radius and the uniform one only in the
+/// per-particle mode, which is right (nothing can reach its support before
+/// the next rebuild). Why: in the Lassig runs at h = 0.15 mm a few expanded
+/// debris particles reach h = 2 h0, and the uniform radius then made every
+/// particle search 4x the area it needs; on a lattice graded to 4 h0 away
+/// from the axis it would be 16x.
+enum class neighbour_radius { uniform, per_particle };
+
 /// Time integrator of solver::step (sph_options::integrator).
 ///  - `midpoint` (default): the explicit midpoint rule, two right-hand-side
 ///    evaluations per step (see the file comment).
@@ -284,7 +307,8 @@ struct sph_options {
   /// with fixed h and 1.0% high with variable h (tests/test_flyer_plate.cpp).
   bool variable_h = true;
   bool cfl_includes_particle_speed = false;  ///< add |v_i| to the signal speed (Autodyn's form)
-  /// Neighbour-list skin, as a fraction of the largest smoothing length. It
+  /// Neighbour-list skin, as a fraction of the largest smoothing length
+  /// (neighbour_radius::uniform) or of each particle's own (per_particle). It
   /// changes the cost, never the result (test "neighbour skin changes the
   /// cost, not the result"). 0.5: at 5-7 km/s a skin of 0.2 h rebuilt the
   /// lists every second step; 0.4 h made a 2D Steinberg-Guinan step 1.56x
@@ -370,6 +394,8 @@ struct sph_options {
   axisymmetric_form axisymmetric = axisymmetric_form::area_mass;
   /// How pairs are visited (see pair_loop): `gather` (default) or `symmetric`.
   pair_loop pairs = pair_loop::gather;
+  /// Neighbour-list radius (see neighbour_radius): `per_particle` (default) or `uniform`.
+  neighbour_radius neighbours = neighbour_radius::per_particle;
   /// Time integrator (see time_integrator): `midpoint` (default) or `leapfrog`.
   time_integrator integrator = time_integrator::midpoint;
   /// Monaghan's artificial stress against the tensile instability: its
@@ -497,6 +523,10 @@ class solver {
   long rhs_evaluations() const noexcept { return rhs_evals_; }
   /// Neighbour-list rebuilds so far.
   long neighbour_rebuilds() const noexcept { return static_cast<long>(nb_.rebuilds()); }
+  /// Entries of the current neighbour lists (candidate pairs, both
+  /// directions, self included): the cost the pair loops' distance filter
+  /// pays each evaluation (compare the modes of neighbour_radius).
+  std::size_t neighbour_entries() const noexcept { return nb_.lists().total(); }
   /// Time step of the last step [s].
   real last_dt() const noexcept { return last_dt_; }
 
@@ -689,10 +719,11 @@ class solver {
   /// a solver of the same scene continues the run bit for bit.
   void save(std::ostream& os) const {
     namespace b = io::bin;
-    // "hvi4": hvi3 (hvi2 + the material-stress residual shear per material
-    // point) + the leapfrog's stored rates (2026-12-21), so that an older file
+    // "hvi5": hvi4 (hvi3 + the leapfrog's stored rates, 2026-12-21; hvi3 =
+    // hvi2 + the material-stress residual shear per material point) + the
+    // per-particle neighbour-list radii (2026-12-23), so that an older file
     // is refused instead of read out of step.
-    b::put<std::uint32_t>(os, 0x68766934u);
+    b::put<std::uint32_t>(os, 0x68766935u);
     b::put<std::uint32_t>(os, static_cast<std::uint32_t>(n_bodies));
     for_each_body([&](const auto& bd, std::size_t) {
       b::put_mats(os, bd.x);
@@ -731,6 +762,7 @@ class solver {
     b::put(os, vs.cutoff);
     b::put(os, vs.build_skin);
     b::put(os, vs.skin);
+    b::put_vec(os, vs.radii);
     b::put<std::uint64_t>(os, vs.rebuilds);
     b::put<std::uint8_t>(os, vs.built ? 1 : 0);
     for (const auto& img : images_) {
@@ -774,10 +806,10 @@ class solver {
     std::uint32_t magic = 0, nb = 0;
     b::get(is, magic);
     b::get(is, nb);
-    if (magic == 0x68766932u || magic == 0x68766933u)
-      throw std::runtime_error(std::string("checkpoint: written by an hvi version before 2026-12-21 (format ") +
-                               (magic == 0x68766932u ? "hvi2" : "hvi3") + "); this one reads hvi4 only");
-    if (magic != 0x68766934u || nb != n_bodies) throw std::runtime_error("checkpoint: not an hvi state of this scene");
+    if (magic == 0x68766932u || magic == 0x68766933u || magic == 0x68766934u)
+      throw std::runtime_error(std::string("checkpoint: written by an hvi version before 2026-12-23 (format hvi") +
+                               static_cast<char>('0' + (magic & 0xFu)) + "); this one reads hvi5 only");
+    if (magic != 0x68766935u || nb != n_bodies) throw std::runtime_error("checkpoint: not an hvi state of this scene");
     for_each_body([&](auto& bd, std::size_t k) {
       const std::size_t n = bd.size();
       b::get_mats(is, bd.x);
@@ -828,6 +860,7 @@ class solver {
     b::get(is, vs.cutoff);
     b::get(is, vs.build_skin);
     b::get(is, vs.skin);
+    b::get_vec(is, vs.radii);
     std::uint64_t rb = 0;
     std::uint8_t built = 0;
     b::get(is, rb);
@@ -1320,24 +1353,35 @@ class solver {
     nb_.set_relative(opt_.symmetry.empty());
     refresh_ghosts();
     gather_positions();
-    if (!opt_.symmetry.empty() && nb_.needs_rebuild(std::span<const vec<D>>(all_x_), cutoff)) {
+    const bool per = opt_.neighbours == neighbour_radius::per_particle;
+    const std::span<const vec<D>> xs(all_x_);
+    if (!opt_.symmetry.empty() && (per ? nb_.needs_rebuild(xs, std::span<const real>(all_cut_)) : nb_.needs_rebuild(xs, cutoff))) {
       select_ghosts(cutoff + nb_.skin());
       refresh_ghosts();
       gather_positions();
       nb_.invalidate();
     }
-    nb_.update(std::span<const vec<D>>(all_x_), cutoff);
+    if (per) nb_.update(std::span<const vec<D>>(all_x_), std::span<const real>(all_cut_), opt_.skin / kernel_type::support);
+    else nb_.update(std::span<const vec<D>>(all_x_), cutoff);
   }
 
+  // Also gathers the kernel supports (support x h, the per-particle cutoffs
+  // of neighbour_radius::per_particle) in the same order.
   void gather_positions() {
     all_x_.clear();
+    all_cut_.clear();
     offsets_[0] = 0;
+    constexpr real support = kernel_type::support;
     for_each_body([&](const auto& bd, std::size_t k) {
       all_x_.insert(all_x_.end(), bd.x.begin(), bd.x.end());
+      for (real h : bd.h) all_cut_.push_back(support * h);
       offsets_[k + 1] = all_x_.size();
     });
     [&]<std::size_t... I>(std::index_sequence<I...>) {
       ((all_x_.insert(all_x_.end(), std::get<I>(ghosts_).x.begin(), std::get<I>(ghosts_).x.end()),
+        [&] {
+          for (real h : std::get<I>(ghosts_).h) all_cut_.push_back(support * h);
+        }(),
         offsets_[n_bodies + I + 1] = all_x_.size()),
        ...);
     }
@@ -2076,6 +2120,7 @@ class solver {
   std::array<std::vector<image>, n_bodies> images_{};
   std::array<std::size_t, 2 * n_bodies + 1> offsets_{};
   std::vector<vec<D>> all_x_;
+  std::vector<real> all_cut_;  // support x h of every particle of all_x_ (gather_positions)
   neighbour::verlet_lists<D> nb_;
   real time_ = 0;
   real last_dt_ = 0;
