@@ -30,14 +30,16 @@
 // hardening constants are unverified (hvi/material/cards/metals.hpp), and
 // this is how their effect on a case is measured.
 //
-// Scene: target of --thickness (15 mm = 15 kg/m^2 of HB26) and --radius,
+// Scene: target of --thickness (15 mm = 15 kg/m^2 of HB26) and --radius
+// (graded coarser beyond --grade-from, "Grading" below),
 // through-thickness axis (11) along the impact direction, the outer ring
 // (last two spacings) held in the impact direction only (slip allowed, as
 // the clamps); impactor Al 1100-O, 6.0 mm, at the same spacing as the
 // target; maximum particle velocity --max-velocity-factor x v0 (1.5 as the
 // thesis). Default h: 0.15 mm for DM2, 0.10 mm for the other cards.
 //
-// Measurements (include/hvi/measure/fragments.hpp; linking length 1.5 h):
+// Measurements (include/hvi/measure/fragments.hpp; linking length 1.5 h,
+// for the target each particle's current h):
 //  - impactor fragments: friends-of-friends of the impactor particles; a
 //    "large" fragment holds at least 1% of the impactor mass;
 //  - perforated: a large impactor fragment has its centroid behind the
@@ -55,7 +57,8 @@
 //    counted as debris; v_front then depended on the target radius (KFRP
 //    5370 m/s, h = 0.5 mm: 1298 / 1087 / 963 m/s at radius 10 / 20 / 40 mm,
 //    the radius study below) and rear_spall_mass_kg was 8x the impactor mass
-//    at 3100 m/s;
+//    at 3100 m/s. The target's fragments link at 1.5 x each particle's
+//    current h (since 2026-12-23; before, 1.5 h0: see measure());
 //  - v_front_mps: the 95th mass percentile of the axial velocity of the
 //    debris (impactor and target together);
 //  - v_peak_mps: the largest axial particle velocity (raw: one particle),
@@ -108,6 +111,26 @@
 // smallest radius whose runs stay within the noise of the 100 mm runs,
 // equal to them to 0.4% run for run. 20 mm is 5% slow in v_front at 6591
 // m/s, against a noise of 1.8%. Not yet studied at the thesis' h = 0.15 mm.
+//
+// Grading (--grade-from MM, default 20 where --radius exceeds it; since
+// 2026-12-23). The target lattice keeps the spacing h out to 20 mm from the
+// axis, then coarsens in zones of 4 rings, each 1.25x coarser (--grade-growth)
+// and a whole number of rows through the thickness, up to 4 h
+// (--grade-max; at most the thickness); each particle's h is its own spacing
+// (hvi::scene::fill_plate_graded), the clamp is the outer two rings whatever
+// their spacing, and the target's fragments link at 1.5 x each particle's
+// own h. At h = 0.15 mm: 15 300 particles instead of 27 332. The study
+// (DM2, 3100 and 6591 m/s, h = 0.5 mm x (1 +- 2%) x CFL 0.3/0.25, against
+// the 100 mm target; tests/validation/lassig/graded/README.md): on the mean
+// of six paired runs, graded from 20 mm differs from the 100 mm target by
+// +3.1% / +1.6% (v_res / v_front) at 3100 m/s and -0.0% / +1.7% at 6591 m/s,
+// each inside the noise (16.6% / 3.3%, 4.1% / 2.7%); run for run, one 3100
+// m/s v_res moved by 1.3x the noise and one 6591 m/s v_front by 1.7x (the
+// radius study's stricter test, which only a change that never reaches the
+// axis passes). Grading from 10 mm or closer lowered the mean v_res at 3100
+// m/s by 5-13% in every variant tried: not used. The neighbour lists carry
+// a radius per particle (hvi::neighbour_radius::per_particle), without which
+// every fine particle would search the area of the coarsest.
 //
 // The run ends at --end-time (default 100 us) or when v_res and v_front have
 // changed by less than 1% (or 5 m/s) over 3 checks 1 us apart, once the
@@ -217,6 +240,12 @@ struct options {
   bool freeze = false;  ///< erode (freeze) below dt_min instead of stopping (file comment, "Erosion")
   /// Erode the step-limiting particle while its sound speed exceeds this [m/s] (+inf: off; file comment, "Erosion").
   double erode_sound_speed = INFINITY;
+  /// Graded target lattice (hvi::scene::fill_plate_graded): fine spacing h out to grade_from_mm, then zones
+  /// grade_growth times coarser, 4 rings each, up to grade_max x h (at most the thickness). 0: a uniform
+  /// lattice. NaN until resolved: 20 mm where the radius exceeds it, else 0. File comment, "Grading".
+  double grade_from_mm = NAN, grade_max = 4.0, grade_growth = 1.25;
+  /// The default of --grade-from [mm] (tests/validation/lassig/graded/README.md).
+  static constexpr double default_grade_from_mm = 20.0;
   bool energy_correction = true;  ///< hvi::sph_options::energy_correction
   std::string axisymmetric_form = "conservative", energy_form = "symmetric";
   std::string pair_loop = "symmetric";  ///< default since 2026-12-22 (file comment)
@@ -247,6 +276,8 @@ struct options {
     if (integrator != "midpoint") s << " integrator=" << integrator;  // files of the midpoint rule keep their first line
     if (cfl != hvi::sph_options{}.cfl) s << " cfl=" << cfl;               // likewise those at the default CFL factor
     if (std::isfinite(erode_sound_speed)) s << " erode_sound_speed=" << erode_sound_speed;  // likewise without it
+    if (grade_from_mm > 0)  // likewise those of a uniform lattice
+      s << " grade_from_mm=" << grade_from_mm << " grade_max=" << grade_max << " grade_growth=" << grade_growth;
     for (const auto& kv : sets) s << " set=" << kv;
     s << "\n";
     return s.str();
@@ -259,6 +290,9 @@ struct options {
     integrator = "midpoint";
     cfl = hvi::sph_options{}.cfl;
     erode_sound_speed = INFINITY;
+    grade_from_mm = 0.0;
+    grade_max = 4.0;
+    grade_growth = 1.25;
     hvi_examples::read_restart_scene(ck.restart, "hvi-lassig-checkpoint", "a lassig restart file",
                                      [&](const std::string& k, const std::string& v) {
                                        if (k == "model") model = v;
@@ -277,6 +311,9 @@ struct options {
                                        else if (k == "integrator") integrator = v;
                                        else if (k == "cfl") cfl = std::stod(v);
                                        else if (k == "erode_sound_speed") erode_sound_speed = std::stod(v);
+                                       else if (k == "grade_from_mm") grade_from_mm = std::stod(v);
+                                       else if (k == "grade_max") grade_max = std::stod(v);
+                                       else if (k == "grade_growth") grade_growth = std::stod(v);
                                        else if (k == "impactor_strength_scale") impactor_strength_scale = std::stod(v);
                                        else if (k == "set") sets.push_back(v);
                                        else return false;
@@ -322,7 +359,20 @@ measures measure(const S& s, double T, double h, double m_imp, double v0) {
   if (f.count() > 0) r.v_largest = fv[0];
   // Target fragments: the most massive one is the plate (it holds the clamped
   // ring); target material in any other fragment has broken away from it.
-  const auto ft = hvi::measure::find_fragments<2>(tgt.x, tgt.m, 1.5 * h);
+  // Linking length 1.5 x each particle's current smoothing length (pairs
+  // link within the larger of the two). Decision 2026-12-23: until then
+  // 1.5 h0 for all. On a stretched plate h grows with the particle spacing
+  // (h = h0 sqrt(rho0 r0 / (rho r)) in this geometry), so the plate's own
+  // bulging rear at r = 20-30 mm, moving forward at under 250 m/s, no
+  // longer breaks away from it as "debris": at 6591 m/s (h = 0.15 mm,
+  // radius 40 mm, uniform lattice) 1.5 h0 counted 1.2 g of it, 40% of the
+  // detached mass, and pulled v_front from 2197 to 2030 m/s; the graded
+  // lattice's coarse zone (its h0 is up to 4 h) had hidden that, giving
+  // 2150 m/s (tests/validation/lassig/graded_h015/README.md). Pieces apart
+  // by a gap still separate: a free fragment returns to about rho0.
+  std::vector<double> link(tgt.size());
+  for (std::size_t i = 0; i < tgt.size(); ++i) link[i] = 1.5 * tgt.h[i];
+  const auto ft = hvi::measure::find_fragments<2>(tgt.x, tgt.m, std::span<const double>(link));
   // Debris behind the rear face (impactor material and detached target
   // material), the band ahead of the front fragment, the peak.
   std::vector<double> vd, md;
@@ -389,11 +439,18 @@ int run(const Target& target_mat, const options& o, const hvi::io::json_object& 
   body<2, I> imp("impactor", imp_mat);
   body<2, Target> tgt("target", target_mat);
   scene::fill_sphere<geometry::axisymmetric>(imp, vec<2>(-R - 0.5 * h, 0), R, h, vec<2>(o.velocity, 0), h);
-  scene::fill_plate<geometry::axisymmetric>(tgt, 0.0, T, Rt, h, h);
+  double r_out = Rt, s_out = h;  // the target's outer radius and outer spacing
+  if (o.grade_from_mm > 0)
+    scene::fill_plate_graded(tgt, 0.0, T, Rt, h, h,
+                             scene::grading{o.grade_from_mm * 1e-3, o.grade_growth, 4, std::min(o.grade_max * h, T)}, &r_out,
+                             &s_out);
+  else
+    scene::fill_plate<geometry::axisymmetric>(tgt, 0.0, T, Rt, h, h);
   double m_imp = 0;
   for (double m : imp.m) m_imp += m;
   boundary::fixed_velocity bc;
-  for (std::size_t i : scene::outer_ring<geometry::axisymmetric>(tgt, Rt - 2 * h)) bc.hold(1, i, 0b01);
+  // The clamp: the outer two rings (spacings), whatever the outer spacing.
+  for (std::size_t i : scene::outer_ring<geometry::axisymmetric>(tgt, r_out - 2 * s_out)) bc.hold(1, i, 0b01);
   sph_options so;
   so.v_max = o.max_velocity_factor * o.velocity;
   so.dt_min = o.dt_min_s;
@@ -487,6 +544,8 @@ int run(const Target& target_mat, const options& o, const hvi::io::json_object& 
   j.set("integrator", o.integrator).set("cfl", o.cfl);
   j.set("velocity_mps", o.velocity).set("thickness_mm", o.thickness_mm);
   j.set("settings", settings).set("impactor_strength_scale", o.impactor_strength_scale);
+  j.set("grade_from_mm", o.grade_from_mm).set("grade_max", o.grade_max).set("grade_growth", o.grade_growth);
+  j.set("target_outer_radius_mm", r_out * 1e3).set("target_outer_spacing_mm", s_out * 1e3);
   j.set("radius_mm", o.radius_mm).set("h_mm", o.h_mm).set("time_us", s.time() * 1e6).set("stationary", stationary);
   j.set("v_res_mps", m.v_res).set("v_largest_fragment_mps", m.v_largest).set("v_front_mps", m.v_front);
   j.set("v_peak_mps", m.v_peak).set("v_peak_body", m.peak_body == 0 ? "impactor" : "target");
@@ -538,6 +597,12 @@ int main(int argc, char** argv) {
   app.add_option("--erode-sound-speed", o.erode_sound_speed,
                  "erode (freeze, accounted as --freeze-below-dt-min) the particle that limits the time step while "
                  "its sound speed exceeds this [m/s], 1e3-1e8 (default: off)");
+  app.add_option("--grade-from", o.grade_from_mm,
+                 "graded target lattice: spacing h out to this radius [mm], coarser beyond, 0 to --radius (default: "
+                 "20 where --radius exceeds it; 0: uniform)");
+  app.add_option("--grade-max", o.grade_max, "largest spacing of the graded lattice / h, 1-8")->capture_default_str();
+  app.add_option("--grade-growth", o.grade_growth, "spacing ratio of successive zones of the graded lattice, 1.05-2")
+      ->capture_default_str();
   app.add_option("--axisymmetric-form", o.axisymmetric_form,
                  "axisymmetric discretisation: conservative (default: with the symmetric energy form, momentum and energy exact) or area-mass (hvi::axisymmetric_form)")
       ->capture_default_str();
@@ -579,6 +644,11 @@ int main(int argc, char** argv) {
     hvi::require_in("", "max-velocity-factor", o.max_velocity_factor, 1.0, 100.0);
     hvi::require_in("", "impactor-strength-scale", o.impactor_strength_scale, 0.1, 10.0);
     hvi::require_in("", "cfl", o.cfl, 1e-3, 1.0);
+    if (std::isnan(o.grade_from_mm))  // not given (a restart file always holds its own)
+      o.grade_from_mm = o.radius_mm > options::default_grade_from_mm ? options::default_grade_from_mm : 0.0;
+    hvi::require_in("", "grade-from", o.grade_from_mm, 0.0, o.radius_mm);
+    hvi::require_in("", "grade-max", o.grade_max, 1.0, 8.0);
+    hvi::require_in("", "grade-growth", o.grade_growth, 1.05, 2.0);
     hvi_examples::require_one_of("axisymmetric-form", o.axisymmetric_form, {"area-mass", "conservative"});
     hvi_examples::energy_form_of(o.energy_form);  // checks the name
     hvi_examples::require_one_of("pair-loop", o.pair_loop, {"gather", "symmetric"});

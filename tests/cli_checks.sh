@@ -73,8 +73,22 @@ for k in ("v_res_mps", "v_peak_mps", "px_impactor_kgms", "rear_spall_mass_kg", "
     assert isinstance(o[k], (int, float)), k
 assert "v_front_mps" in o and isinstance(o["perforated"], bool), o
 # no erosion by default (dt_min 1e-15 s, no freezing)
-assert o["dt_min_s"] == 1e-15 and o["freeze_below_dt_min"] is False and o["erode_sound_speed_mps"] is None, o'; then
+assert o["dt_min_s"] == 1e-15 and o["freeze_below_dt_min"] is False and o["erode_sound_speed_mps"] is None, o
+# radius 10 mm: no grading (the default grades from 20 mm only where the radius exceeds it)
+assert o["grade_from_mm"] == 0 and o["target_outer_spacing_mm"] == 1, o'; then
   pass=$((pass + 1)); else echo "FAIL: lassig --json output: $out"; fail=$((fail + 1)); fi
+# The default radius (40 mm) is graded from 20 mm, coarser outside; --grade-from 0 is the uniform lattice.
+out=$("$bin/lassig" --model DM2 --velocity 3100 --h 1 --end-time 0.5 --json --quiet 2>/dev/null)
+out0=$("$bin/lassig" --model DM2 --velocity 3100 --h 1 --end-time 0.5 --grade-from 0 --json --quiet 2>/dev/null)
+if printf '%s\n%s' "$out" "$out0" | /usr/bin/python3 -c '
+import json, sys
+g, u = (json.loads(l) for l in sys.stdin.read().splitlines())
+assert g["grade_from_mm"] == 20 and g["target_outer_spacing_mm"] > 1 and g["particles"] < u["particles"], (g, u)
+assert u["grade_from_mm"] == 0 and u["target_outer_spacing_mm"] == 1, u'; then
+  pass=$((pass + 1)); else echo "FAIL: lassig grading: $out / $out0"; fail=$((fail + 1)); fi
+expect_exit 1 "parameter grade-from = 50 is outside its valid range \[0, 40\]" "$bin/lassig" --grade-from 50
+expect_exit 1 "parameter grade-max" "$bin/lassig" --grade-max 9
+expect_exit 1 "parameter grade-growth" "$bin/lassig" --grade-growth 1
 # --freeze-below-dt-min without --dt-min erodes at 1e-9 s x h / 0.15 mm.
 out=$("$bin/lassig" --model DM2 --velocity 3100 --h 1 --radius 10 --end-time 1 --freeze-below-dt-min --json --quiet 2>/dev/null)
 if printf '%s' "$out" | /usr/bin/python3 -c '
@@ -162,6 +176,16 @@ if cmp -s "$tmp/LA" "$tmp/LB" && ! cmp -s "$tmp/LA" "$tmp/LD/checkpoint_00001000
   pass=$((pass + 1))
 else
   echo "FAIL: restarted lassig state differs from the uninterrupted run"; fail=$((fail + 1))
+fi
+# The same on a graded lattice: the restart file holds the grading (the restart's --grade-from is ignored).
+lg="--model DM2 --h 0.8 --radius 30 --thickness 5 --grade-from 10"
+"$bin/lassig" $lg --end-step 600 --final-state "$tmp/LGA" --quiet >/dev/null
+"$bin/lassig" $lg --end-step 300 --checkpoint-every 300 --checkpoint-dir "$tmp/LGD" --quiet >/dev/null
+"$bin/lassig" --restart "$tmp/LGD/checkpoint_00000300.bin" --grade-from 0 --end-step 600 --final-state "$tmp/LGB" --quiet >/dev/null
+if cmp -s "$tmp/LGA" "$tmp/LGB" && ! cmp -s "$tmp/LGA" "$tmp/LGD/checkpoint_00000300.bin"; then
+  pass=$((pass + 1))
+else
+  echo "FAIL: restarted graded lassig state differs from the uninterrupted run"; fail=$((fail + 1))
 fi
 expect_exit 1 "parameter restart" "$bin/lassig" --restart "$tmp/A"
 head -n 1 "$tmp/LA" >"$tmp/lassig_first_line.bin"
