@@ -520,6 +520,10 @@ int run(const Target& target_mat, const options& o, const hvi::io::json_object& 
       next_check += 1e-6;
       hist.push_back(measure(s, T, h, m_imp, o.velocity));
       const std::size_t n = hist.size();
+      if (o.dt_report)  // the stationarity checks' inputs, one line per check
+        std::fprintf(stderr, "  check t = %.4g us: v_res %.5g m/s, v_front %.5g m/s, detached target %.4g g, impactor in flight %s\n",
+                     s.time() * 1e6, hist.back().v_res, hist.back().v_front, hist.back().spall * 1e3,
+                     hist.back().in_flight ? "yes" : "no");
       if (n >= 4) {
         auto close = [](double a, double b) { return std::abs(a - b) <= std::max(0.01 * std::abs(b), 5.0); };
         stationary = true;
@@ -633,7 +637,9 @@ int main(int argc, char** argv) {
   o.ck.add_to(app);
   app.add_flag("--json", o.json, "print one JSON object on stdout");
   app.add_flag("--quiet", o.quiet, "no progress on stderr");
-  app.add_flag("--dt-report", o.dt_report, "with each progress line, the particle that sets the time step (sound speed, viscous term, density)");
+  app.add_flag("--dt-report", o.dt_report,
+               "with each progress line, the particle that sets the time step (sound speed, viscous term, density); "
+               "with each stationarity check (every us), the measures it compares");
   return hvi_examples::run_program(app, argc, argv, [&] {
     if (!o.ck.restart.empty()) o.read_scene();
     o.ck.validate();
