@@ -39,7 +39,7 @@
 // thesis). Default h: 0.15 mm for DM2, 0.10 mm for the other cards.
 //
 // Measurements (include/hvi/measure/fragments.hpp; linking length 1.5 h,
-// for the target each particle's current h):
+// for the target 1.5 x each particle's own h0):
 //  - impactor fragments: friends-of-friends of the impactor particles; a
 //    "large" fragment holds at least 1% of the impactor mass;
 //  - perforated: a large impactor fragment has its centroid behind the
@@ -58,7 +58,7 @@
 //    5370 m/s, h = 0.5 mm: 1298 / 1087 / 963 m/s at radius 10 / 20 / 40 mm,
 //    the radius study below) and rear_spall_mass_kg was 8x the impactor mass
 //    at 3100 m/s. The target's fragments link at 1.5 x each particle's
-//    current h (since 2026-12-23; before, 1.5 h0: see measure());
+//    own h0 (its spacing on the graded lattice; see measure());
 //  - v_front_mps: the 95th mass percentile of the axial velocity of the
 //    debris (impactor and target together);
 //  - v_peak_mps: the largest axial particle velocity (raw: one particle),
@@ -119,7 +119,7 @@
 // (--grade-max; at most the thickness); each particle's h is its own spacing
 // (hvi::scene::fill_plate_graded), the clamp is the outer two rings whatever
 // their spacing, and the target's fragments link at 1.5 x each particle's
-// own h. At h = 0.15 mm: 15 300 particles instead of 27 332. The study
+// own spacing. At h = 0.15 mm: 15 300 particles instead of 27 332. The study
 // (DM2, 3100 and 6591 m/s, h = 0.5 mm x (1 +- 2%) x CFL 0.3/0.25, against
 // the 100 mm target; tests/validation/lassig/graded/README.md): on the mean
 // of six paired runs, graded from 20 mm differs from the 100 mm target by
@@ -359,19 +359,23 @@ measures measure(const S& s, double T, double h, double m_imp, double v0) {
   if (f.count() > 0) r.v_largest = fv[0];
   // Target fragments: the most massive one is the plate (it holds the clamped
   // ring); target material in any other fragment has broken away from it.
-  // Linking length 1.5 x each particle's current smoothing length (pairs
-  // link within the larger of the two). Decision 2026-12-23: until then
-  // 1.5 h0 for all. On a stretched plate h grows with the particle spacing
-  // (h = h0 sqrt(rho0 r0 / (rho r)) in this geometry), so the plate's own
-  // bulging rear at r = 20-30 mm, moving forward at under 250 m/s, no
-  // longer breaks away from it as "debris": at 6591 m/s (h = 0.15 mm,
-  // radius 40 mm, uniform lattice) 1.5 h0 counted 1.2 g of it, 40% of the
-  // detached mass, and pulled v_front from 2197 to 2030 m/s; the graded
-  // lattice's coarse zone (its h0 is up to 4 h) had hidden that, giving
-  // 2150 m/s (tests/validation/lassig/graded_h015/README.md). Pieces apart
-  // by a gap still separate: a free fragment returns to about rho0.
+  // Linking length 1.5 x each particle's own initial spacing (= its h0;
+  // pairs link within the larger of the two): on the graded lattice a
+  // coarse particle links at its own spacing; on a uniform one this is
+  // 1.5 h for all, as before 2026-12-23. Tried and not kept (2026-12-23):
+  // 1.5 x the current h. On a stretched plate h grows with the spacing, so
+  // the plate's own bulging rear (at 6591 m/s, h = 0.15 mm, uniform 40 mm
+  // target: 1.2 g at r = 20-30 mm under 250 m/s) stops counting as
+  // detached debris, and v_front comes out 2197 m/s instead of 2030 on the
+  // uniform lattice and 2158 instead of 2150 on the graded one. But the
+  // classification of stretched plate material then flickers from check
+  // to check (h = 0.5 mm, 3100 m/s: the detached mass jumped between 0.25
+  // and 0.77 g, the noise of v_front rose from 3.3% to 22.5%), and a DM2
+  // run at 5370 m/s, h = 0.15 mm, became stationary only at 51.6 us (52 203
+  // steps; with 1.5 h0 session 16's took 26.6 us).
+  // tests/validation/lassig/graded_h015/README.md.
   std::vector<double> link(tgt.size());
-  for (std::size_t i = 0; i < tgt.size(); ++i) link[i] = 1.5 * tgt.h[i];
+  for (std::size_t i = 0; i < tgt.size(); ++i) link[i] = 1.5 * tgt.h0[i];
   const auto ft = hvi::measure::find_fragments<2>(tgt.x, tgt.m, std::span<const double>(link));
   // Debris behind the rear face (impactor material and detached target
   // material), the band ahead of the front fragment, the peak.
