@@ -133,15 +133,28 @@
 // every fine particle would search the area of the coarsest.
 //
 // The run ends at --end-time (default 100 us) or when v_res and v_front have
-// changed by less than 1% (or 5 m/s) over 3 checks 1 us apart, once the
+// changed by less than 1% (or 5 m/s) over 3 checks 1 us apart (each of the
+// three against the check before them; until 2026-12-23 each against its
+// predecessor, which a steady drift of up to 1% per us passed), once the
 // impactor has had time to cross the target (t > 2 thickness / v0), and no
-// large impactor fragment is still inside the target (centroid before the
-// rear face) moving forward faster than 2% of v0. Without that last
-// condition a run whose impactor was still ploughing through the target
-// (v_res = 0 and the spall front steady) stopped as "stationary": KFRP at
-// 5370 m/s, h = 0.5 mm, stopped at 11.6 us, not perforated, with the
-// impactor's momentum still +0.123 kg m/s.
-//
+// large impactor fragment is still in flight inside the target: centroid
+// before the rear face, moving forward faster than 2% of v0 and, once the
+// target is perforated, no slower than the front fragment by more than 2%
+// of v0. Without the condition a run whose impactor was still ploughing
+// through the target (v_res = 0 and the spall front steady) stopped as
+// "stationary": KFRP at 5370 m/s, h = 0.5 mm, stopped at 11.6 us, not
+// perforated, with the impactor's momentum still +0.123 kg m/s.
+// Once perforated (2026-12-23): DM2 at 5370 m/s had v_res and v_front
+// steady within 1% from about 25 us, but ran on to 52.6 us (h = 0.15 mm)
+// and 85.6 us (h = 0.5 mm) while fragments of 4-11% of the impactor moved
+// forward at 130-210 m/s inside the target, embedded in the bulging plate
+// or coasting through the crater. A fragment slower than the front one
+// can change neither the verdict (already "perforated") nor v_res (it
+// never reaches the band ahead of the front fragment, which outruns it).
+// When it leaves the rear face it joins v_front's debris below the 95th
+// percentile, which it can lower only by the velocity spread over 5% of
+// its own mass at the top of the distribution. One as fast as the front
+// fragment may overtake it and so holds the run.
 // Erosion (--freeze-below-dt-min; off by default). A particle whose CFL
 // time step falls below --dt-min is frozen: taken out of the dynamics, with
 // its mass, momentum and energies accounted (hvi::sph_options::
@@ -167,8 +180,9 @@
 // impactor whole, v_front is still 2030 m/s at radius 40 mm; see
 // tests/validation/lassig/erode_c15/README.md.)
 //
-// Erosion by sound speed (--erode-sound-speed C; off by default;
-// hvi::sph_options::erode_sound_speed): the particle that limits the step is
+// Erosion by sound speed (--erode-sound-speed C; by default C = the larger
+// of 15 km/s and 1.25x the impact's shock sound speed below; "inf" turns it
+// off; hvi::sph_options::erode_sound_speed): the particle that limits the step is
 // frozen, with the same accounting, while its sound speed exceeds C. The
 // spurious states that hold the h = 0.15 mm runs have sound speeds no state
 // of this impact can have: the crack ratchet's solid at 2-2.7 rho0 behind
@@ -206,6 +220,16 @@
 // (0.4 and 2 mg). v_res moves by +0.6% and -1.2%, and v_front by +4.6% and
 // +1.1%, against a single run's scatter of 11% and 4% (v_res) and 4% and 2%
 // (v_front).
+// (The table above is erosion by time step; the runs by sound speed at
+// 15 km/s are tests/validation/lassig/erode_c15/ and graded_h015/.)
+// The default since 2026-12-23: without it every h = 0.15 mm DM2 run is
+// held at 1-4e-10 s steps by the spurious states above (23-52 min per case
+// on one loaded thread in session 16; the 10 minutes out of reach),
+// while the bound never reaches a state of the impact itself: it sits at
+// least 1.25x above the shock's sound speed (the floor, computed per card
+// and speed), and no lower than 15 km/s, the bottom of the spurious states'
+// range. At h = 0.5 mm no particle reaches it: DM2 at 2453, 3100 and 6591
+// m/s, radius 40 mm graded, are bit-identical with and without it.
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -238,8 +262,12 @@ struct options {
   double max_velocity_factor = 1.5, dt_min_s = -1.0;
   double impactor_strength_scale = 1.0;
   bool freeze = false;  ///< erode (freeze) below dt_min instead of stopping (file comment, "Erosion")
-  /// Erode the step-limiting particle while its sound speed exceeds this [m/s] (+inf: off; file comment, "Erosion").
-  double erode_sound_speed = INFINITY;
+  /// Erode the step-limiting particle while its sound speed exceeds this [m/s] (+inf: off; NaN until
+  /// resolved: the larger of default_erode_sound_speed and erode_margin x the impact's shock sound speed;
+  /// file comment, "Erosion by sound speed").
+  double erode_sound_speed = NAN;
+  /// The least default bound of --erode-sound-speed [m/s] (file comment, "Erosion by sound speed").
+  static constexpr double default_erode_sound_speed = 15000.0;
   /// Graded target lattice (hvi::scene::fill_plate_graded): fine spacing h out to grade_from_mm, then zones
   /// grade_growth times coarser, 4 rings each, up to grade_max x h (at most the thickness). 0: a uniform
   /// lattice. NaN until resolved: 20 mm where the radius exceeds it, else 0. File comment, "Grading".
@@ -328,7 +356,8 @@ struct measures {
   int peak_body = 0;                        ///< body of the fastest particle (0 impactor, 1 target); not checkpointed
   double bulge = 0;  ///< how far the plate's own (attached) material reaches behind the rear face [m]; not checkpointed
   bool perforated = false;
-  bool in_flight = false;  ///< a large impactor fragment inside the target moves forward (> 2% v0); not checkpointed
+  bool in_flight = false;  ///< a large impactor fragment inside the target still moves through it (file comment); not checkpointed
+  int trailing = 0;        ///< large fragments inside the perforated target too slow to catch the front fragment; not checkpointed
 };
 
 template <class S>
@@ -347,14 +376,25 @@ measures measure(const S& s, double T, double h, double m_imp, double v0) {
     r.px += imp.m[i] * imp.v[i][0];
   }
   double x_front = -1e9;
+  std::vector<std::size_t> inside;  // large fragments inside the target moving forward faster than 2% v0
   for (std::size_t k = 0; k < f.count(); ++k) {
     fx[k] /= fm[k];
     fv[k] /= fm[k];
     if (fm[k] >= 0.01 * m_imp) {
       x_front = std::max(x_front, fx[k]);
       if (fx[k] > T && fv[k] > 0) r.perforated = true;
-      if (fx[k] <= T && fv[k] > 0.02 * v0) r.in_flight = true;
+      if (fx[k] <= T && fv[k] > 0.02 * v0) inside.push_back(k);
     }
+  }
+  // In flight (file comment, "The run ends"): before perforation any such
+  // fragment holds the run; once perforated, only one that could catch the
+  // front fragment (no slower than it by more than 2% v0).
+  double v_front_frag = 0;
+  for (std::size_t k = 0; k < f.count(); ++k)
+    if (fm[k] >= 0.01 * m_imp && fx[k] == x_front) v_front_frag = fv[k];
+  for (std::size_t k : inside) {
+    if (!r.perforated || fv[k] > v_front_frag - 0.02 * v0) r.in_flight = true;
+    else ++r.trailing;
   }
   if (f.count() > 0) r.v_largest = fv[0];
   // Target fragments: the most massive one is the plate (it holds the clamped
@@ -431,13 +471,15 @@ shock_speeds impact_shock_sound_speeds(const Target& t, const hvi::cards::metal_
 inline constexpr double erode_margin = 1.25;
 
 template <class Target>
-int run(const Target& target_mat, const options& o, const hvi::io::json_object& settings) {
+int run(const Target& target_mat, options o, const hvi::io::json_object& settings) {
   using namespace hvi;
   using I = cards::metal_sg;
   const double h = o.h_mm * 1e-3, T = o.thickness_mm * 1e-3, Rt = o.radius_mm * 1e-3, R = 3.0e-3;
   const auto imp_mat = cards::al1100_o_scaled(o.impactor_strength_scale);
   const shock_speeds cs = impact_shock_sound_speeds(target_mat, imp_mat, o.velocity);
-  if (std::isfinite(o.erode_sound_speed))  // off (+inf) unless given; also a restarted run's value
+  if (std::isnan(o.erode_sound_speed))  // not given: the default bound, above every shock state of this impact
+    o.erode_sound_speed = std::max(options::default_erode_sound_speed, erode_margin * std::max(cs.target, cs.impactor));
+  if (std::isfinite(o.erode_sound_speed))  // +inf: off; also a restarted run's value (absent there: off)
     hvi::require_in("", "erode-sound-speed", o.erode_sound_speed,
                     std::max(1e3, erode_margin * std::max(cs.target, cs.impactor)), 1e8);
   body<2, I> imp("impactor", imp_mat);
@@ -525,16 +567,19 @@ int run(const Target& target_mat, const options& o, const hvi::io::json_object& 
       hist.push_back(measure(s, T, h, m_imp, o.velocity));
       const std::size_t n = hist.size();
       if (o.dt_report)  // the stationarity checks' inputs, one line per check
-        std::fprintf(stderr, "  check t = %.4g us: v_res %.5g m/s, v_front %.5g m/s, detached target %.4g g, impactor in flight %s\n",
+        std::fprintf(stderr, "  check t = %.4g us: v_res %.5g m/s, v_front %.5g m/s, detached target %.4g g, impactor in flight %s, trailing %d\n",
                      s.time() * 1e6, hist.back().v_res, hist.back().v_front, hist.back().spall * 1e3,
-                     hist.back().in_flight ? "yes" : "no");
+                     hist.back().in_flight ? "yes" : "no", hist.back().trailing);
       if (n >= 4) {
         auto close = [](double a, double b) { return std::abs(a - b) <= std::max(0.01 * std::abs(b), 5.0); };
+        // Each of the last three checks against the one before them (not
+        // each against its predecessor: a drift of 0.7% per us passed that).
         stationary = true;
+        const auto& ref = hist[n - 4];
         for (std::size_t k = n - 3; k < n; ++k)
-          stationary = stationary && close(hist[k].v_res, hist[k - 1].v_res) &&
-                       (std::isnan(hist[k].v_front) == std::isnan(hist[k - 1].v_front)) &&
-                       (std::isnan(hist[k].v_front) || close(hist[k].v_front, hist[k - 1].v_front));
+          stationary = stationary && close(hist[k].v_res, ref.v_res) &&
+                       (std::isnan(hist[k].v_front) == std::isnan(ref.v_front)) &&
+                       (std::isnan(hist[k].v_front) || close(hist[k].v_front, ref.v_front));
         if (stationary && !hist.back().in_flight) break;
         stationary = false;
       }
@@ -604,7 +649,8 @@ int main(int argc, char** argv) {
                "freeze particles whose time step falls below --dt-min and go on (erosion; accounted in the report)");
   app.add_option("--erode-sound-speed", o.erode_sound_speed,
                  "erode (freeze, accounted as --freeze-below-dt-min) the particle that limits the time step while "
-                 "its sound speed exceeds this [m/s], 1e3-1e8 (default: off)");
+                 "its sound speed exceeds this [m/s], 1e3-1e8 and at least 1.25 x the impact's shock sound speed, or "
+                 "inf (off) (default: the larger of 15000 and that floor)");
   app.add_option("--grade-from", o.grade_from_mm,
                  "graded target lattice: spacing h out to this radius [mm], coarser beyond, 0 to --radius (default: "
                  "20 where --radius exceeds it; 0: uniform)");

@@ -72,8 +72,8 @@ o = json.load(sys.stdin)
 for k in ("v_res_mps", "v_peak_mps", "px_impactor_kgms", "rear_spall_mass_kg", "rear_bulge_mm", "wall_s"):
     assert isinstance(o[k], (int, float)), k
 assert "v_front_mps" in o and isinstance(o["perforated"], bool), o
-# no erosion by default (dt_min 1e-15 s, no freezing)
-assert o["dt_min_s"] == 1e-15 and o["freeze_below_dt_min"] is False and o["erode_sound_speed_mps"] is None, o
+# no erosion by time step by default (dt_min 1e-15 s, no freezing); erosion by sound speed above 15 km/s
+assert o["dt_min_s"] == 1e-15 and o["freeze_below_dt_min"] is False and o["erode_sound_speed_mps"] == 15000, o
 # radius 10 mm: no grading (the default grades from 20 mm only where the radius exceeds it)
 assert o["grade_from_mm"] == 0 and o["target_outer_spacing_mm"] == 1, o'; then
   pass=$((pass + 1)); else echo "FAIL: lassig --json output: $out"; fail=$((fail + 1)); fi
@@ -110,6 +110,17 @@ o = json.load(sys.stdin)
 assert o["erode_sound_speed_mps"] == 15000 and 1.0e4 < o["impact_shock_sound_speed_target_mps"] < 1.2e4, o
 assert o["impact_shock_sound_speed_impactor_mps"] > 5386, o'; then
   pass=$((pass + 1)); else echo "FAIL: lassig --erode-sound-speed: $out"; fail=$((fail + 1)); fi
+# The default bound: 15 km/s, or 1.25 x the shock's sound speed where that is higher (DM2 at 8000 m/s:
+# 12.3 km/s); "inf" turns erosion off.
+out=$("$bin/lassig" --model DM2 --velocity 8000 --h 1 --radius 10 --end-time 0.2 --json --quiet 2>/dev/null)
+out0=$("$bin/lassig" --model DM2 --velocity 3100 --h 1 --radius 10 --end-time 0.2 --erode-sound-speed inf --json --quiet 2>/dev/null)
+if printf '%s\n%s' "$out" "$out0" | /usr/bin/python3 -c '
+import json, sys
+a, b = (json.loads(l) for l in sys.stdin.read().splitlines())
+c = max(a["impact_shock_sound_speed_target_mps"], a["impact_shock_sound_speed_impactor_mps"])
+assert c > 12000 and abs(a["erode_sound_speed_mps"] - 1.25 * c) < 1e-6 * c, a
+assert b["erode_sound_speed_mps"] is None, b'; then
+  pass=$((pass + 1)); else echo "FAIL: lassig default erosion bound: $out / $out0"; fail=$((fail + 1)); fi
 
 # The validation report generator on a coarse, short set (seconds): it writes
 # the report with every case and the must-show checks.
