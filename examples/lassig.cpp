@@ -133,7 +133,8 @@
 // every fine particle would search the area of the coarsest.
 //
 // The run ends at --end-time (default 100 us) or when v_res and v_front have
-// changed by less than 1% (or 5 m/s) over 3 checks 1 us apart (each of the
+// changed by less than 1% (or 5 m/s), and the impactor's momentum by less
+// than 1% (or 0.5% of m v0), over 3 checks 1 us apart (each of the
 // three against the check before them; until 2026-12-23 each against its
 // predecessor, which a steady drift of up to 1% per us passed), once the
 // impactor has had time to cross the target (t > 2 thickness / v0), and no
@@ -567,8 +568,8 @@ int run(const Target& target_mat, options o, const hvi::io::json_object& setting
       hist.push_back(measure(s, T, h, m_imp, o.velocity));
       const std::size_t n = hist.size();
       if (o.dt_report)  // the stationarity checks' inputs, one line per check
-        std::fprintf(stderr, "  check t = %.4g us: v_res %.5g m/s, v_front %.5g m/s, detached target %.4g g, impactor in flight %s, trailing %d\n",
-                     s.time() * 1e6, hist.back().v_res, hist.back().v_front, hist.back().spall * 1e3,
+        std::fprintf(stderr, "  check t = %.4g us: v_res %.5g m/s, v_front %.5g m/s, detached target %.4g g, px_impactor %.4g kg m/s, impactor in flight %s, trailing %d\n",
+                     s.time() * 1e6, hist.back().v_res, hist.back().v_front, hist.back().spall * 1e3, hist.back().px,
                      hist.back().in_flight ? "yes" : "no", hist.back().trailing);
       if (n >= 4) {
         auto close = [](double a, double b) { return std::abs(a - b) <= std::max(0.01 * std::abs(b), 5.0); };
@@ -578,6 +579,7 @@ int run(const Target& target_mat, options o, const hvi::io::json_object& setting
         const auto& ref = hist[n - 4];
         for (std::size_t k = n - 3; k < n; ++k)
           stationary = stationary && close(hist[k].v_res, ref.v_res) &&
+                       std::abs(hist[k].px - ref.px) <= std::max(0.01 * std::abs(ref.px), 0.005 * m_imp * o.velocity) &&
                        (std::isnan(hist[k].v_front) == std::isnan(ref.v_front)) &&
                        (std::isnan(hist[k].v_front) || close(hist[k].v_front, ref.v_front));
         if (stationary && !hist.back().in_flight) break;
