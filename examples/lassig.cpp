@@ -155,7 +155,9 @@
 // When it leaves the rear face it joins v_front's debris below the 95th
 // percentile, which it can lower only by the velocity spread over 5% of
 // its own mass at the top of the distribution. One as fast as the front
-// fragment may overtake it and so holds the run.
+// fragment may overtake it and so holds the run. --run-to-end ignores the
+// criterion and runs to --end-time: the thesis' pictures and its v_res are
+// taken at 0.1 ms after impact (0.067 ms at 6591 m/s, §7.2.2, §9).
 // Erosion (--freeze-below-dt-min; off by default). A particle whose CFL
 // time step falls below --dt-min is frozen: taken out of the dynamics, with
 // its mass, momentum and energies accounted (hvi::sph_options::
@@ -285,6 +287,7 @@ struct options {
   std::string csv;
   hvi_examples::checkpoint_options ck;
   bool json = false, quiet = false, dt_report = false;
+  bool run_to_end = false;  ///< run to --end-time whatever the stationarity checks say (picture runs at the thesis' times)
 
   /// The erosion threshold of --freeze-below-dt-min without --dt-min, for smoothing length h [mm]:
   /// 1e-9 s x h / 0.15 mm, half the first steps' time step at the thesis'
@@ -582,8 +585,8 @@ int run(const Target& target_mat, options o, const hvi::io::json_object& setting
                        std::abs(hist[k].px - ref.px) <= std::max(0.01 * std::abs(ref.px), 0.005 * m_imp * o.velocity) &&
                        (std::isnan(hist[k].v_front) == std::isnan(ref.v_front)) &&
                        (std::isnan(hist[k].v_front) || close(hist[k].v_front, ref.v_front));
-        if (stationary && !hist.back().in_flight) break;
-        stationary = false;
+        stationary = stationary && !hist.back().in_flight;
+        if (stationary && !o.run_to_end) break;
       }
     }
   }
@@ -601,7 +604,8 @@ int run(const Target& target_mat, options o, const hvi::io::json_object& setting
   j.set("settings", settings).set("impactor_strength_scale", o.impactor_strength_scale);
   j.set("grade_from_mm", o.grade_from_mm).set("grade_max", o.grade_max).set("grade_growth", o.grade_growth);
   j.set("target_outer_radius_mm", r_out * 1e3).set("target_outer_spacing_mm", s_out * 1e3);
-  j.set("radius_mm", o.radius_mm).set("h_mm", o.h_mm).set("time_us", s.time() * 1e6).set("stationary", stationary);
+  j.set("radius_mm", o.radius_mm).set("h_mm", o.h_mm).set("time_us", s.time() * 1e6).set("stationary", stationary)
+      .set("run_to_end", o.run_to_end);
   j.set("v_res_mps", m.v_res).set("v_largest_fragment_mps", m.v_largest).set("v_front_mps", m.v_front);
   j.set("v_peak_mps", m.v_peak).set("v_peak_body", m.peak_body == 0 ? "impactor" : "target");
   j.set("v_peak_r_mm", m.peak_r * 1e3).set("v_peak_off_axis_mps", m.v_peak_off_axis);
@@ -689,6 +693,9 @@ int main(int argc, char** argv) {
   o.ck.add_to(app);
   app.add_flag("--json", o.json, "print one JSON object on stdout");
   app.add_flag("--quiet", o.quiet, "no progress on stderr");
+  app.add_flag("--run-to-end", o.run_to_end,
+               "run to --end-time even when the measures are stationary (pictures at the thesis' times; "
+               "\"stationary\" in the JSON then tells whether the last check was)");
   app.add_flag("--dt-report", o.dt_report,
                "with each progress line, the particle that sets the time step (sound speed, viscous term, density); "
                "with each stationarity check (every us), the measures it compares");

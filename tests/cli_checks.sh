@@ -130,6 +130,22 @@ if /usr/bin/python3 tests/validation/lassig_report.py --build-dir "$bin/.." --mo
    grep -q "KFRP" "$vtmp/report.md" && grep -q "6591" "$vtmp/results.csv"; then
   pass=$((pass + 1)); else echo "FAIL: lassig_report.py smoke run: $(tail -3 "$vtmp/err")"; fail=$((fail + 1)); fi
 rm -rf "$vtmp"
+# --picture-runs: each picture from a second run to the thesis' time (67 us at 6591 m/s) with
+# lassig --run-to-end, which does not stop at stationarity; the picture table gives that time.
+vtmp=$(mktemp -d)
+if /usr/bin/python3 tests/validation/lassig_report.py --build-dir "$bin/.." --models DM2 --velocities 6591 \
+     --h 1.0 --radius 10 --end-time 30 --picture-runs --out "$vtmp" >/dev/null 2>"$vtmp/err" &&
+   /usr/bin/python3 -c '
+import json, sys
+d = sys.argv[1]
+c = json.load(open(d + "/runs/DM2_v6591_t15mm.json"))["result"]
+p = json.load(open(d + "/runs/DM2_v6591_t15mm_picture.json"))["result"]
+assert c["stationary"] and c["time_us"] < 30 and not c["run_to_end"], c
+assert p["run_to_end"] and abs(p["time_us"] - 67) < 0.1, p
+assert "[t = 67.0 us](pictures/DM2_v6591_t15mm.png)" in open(d + "/report.md").read()' "$vtmp" &&
+   test -s "$vtmp/pictures/DM2_v6591_t15mm.png"; then
+  pass=$((pass + 1)); else echo "FAIL: lassig_report.py --picture-runs: $(tail -3 "$vtmp/err")"; fail=$((fail + 1)); fi
+rm -rf "$vtmp"
 
 # IFPI (composite material points inside the SPH solver): the first plateau of
 # the witness plate lies between the UHMWPE's elastic (C11) and bulk-EOS
@@ -180,9 +196,9 @@ fi
 # And for lassig (DM2 target, restarted after the convergence checks began, card override kept;
 # the restart's --cfl is ignored: the scene, CFL factor included, is the file's).
 la="--model DM2 --h 0.4 --radius 10 --thickness 5 --set yield_stress_Pa=2e8"
-"$bin/lassig" $la --end-step 2000 --final-state "$tmp/LA" --quiet >/dev/null
-"$bin/lassig" $la --end-step 1000 --checkpoint-every 1000 --checkpoint-dir "$tmp/LD" --quiet >/dev/null
-"$bin/lassig" --restart "$tmp/LD/checkpoint_00001000.bin" --cfl 0.2 --end-step 2000 --final-state "$tmp/LB" --quiet >/dev/null
+"$bin/lassig" $la --end-step 2000 --final-state "$tmp/LA" --quiet >/dev/null 2>&1
+"$bin/lassig" $la --end-step 1000 --checkpoint-every 1000 --checkpoint-dir "$tmp/LD" --quiet >/dev/null 2>&1
+"$bin/lassig" --restart "$tmp/LD/checkpoint_00001000.bin" --cfl 0.2 --end-step 2000 --final-state "$tmp/LB" --quiet >/dev/null 2>&1
 if cmp -s "$tmp/LA" "$tmp/LB" && ! cmp -s "$tmp/LA" "$tmp/LD/checkpoint_00001000.bin"; then
   pass=$((pass + 1))
 else

@@ -37,7 +37,11 @@ must-show checks; a table per model; the impactor momentum and v_peak
 tables; links to the pictures), OUT/results.csv (one row per case, every
 scalar of lassig's JSON), OUT/v_res.png (residual velocity against impact
 velocity) and OUT/pictures/CASE.png (debris-cloud cross-section of each
-case's final state, mirrored about the axis).
+case's final state, mirrored about the axis). With --picture-runs each
+picture comes instead from a second run of the case to the thesis' time
+(100 us, 67 us at 6591 m/s; the same command with --end-time T
+--run-to-end, cached as OUT/runs/CASE_picture.json), which goes on past
+the stationarity criterion.
 
 The measures (v_res, v_front, v_peak, perforated, ...) are defined in the
 header of examples/lassig.cpp. The experiment's value is compared with
@@ -351,22 +355,31 @@ def measure_key(v0):
 # ---------------------------------------------------------------- cases
 
 
+def thesis_picture_time_us(v0):
+    """The thesis' time of its debris-cloud pictures and residual velocities: 0.1 ms after impact, 0.067 ms
+    at 6591 m/s (§7.2.2, §9)."""
+    return 67.0 if abs(v0 - 6591) < 0.5 else 100.0
+
+
 class Case:
-    def __init__(self, model, v0, thickness, out_dir):
+    def __init__(self, model, v0, thickness, out_dir, picture_run=False):
         self.model, self.v0, self.thickness = model, v0, thickness
-        self.name = f"{model}_v{num(v0)}_t{num(thickness)}mm"
+        self.picture_run = picture_run  # a run to the thesis' picture time (--run-to-end), for the picture only
+        self.name = f"{model}_v{num(v0)}_t{num(thickness)}mm" + ("_picture" if picture_run else "")
+        base = f"{model}_v{num(v0)}_t{num(thickness)}mm"
         runs = os.path.join(out_dir, "runs")
         self.json_path = os.path.join(runs, self.name + ".json")
         self.csv_path = os.path.join(runs, self.name + ".csv")
         self.log_path = os.path.join(runs, self.name + ".log")
-        self.picture = os.path.join(out_dir, "pictures", self.name + ".png")
+        self.picture = os.path.join(out_dir, "pictures", base + ".png")
         self.cmd = None
         self.record = None  # the cache record (dict) once run or loaded
         self.ran_now = False
 
     @property
     def label(self):
-        return f"{self.model} {num(self.v0)} m/s {num(self.thickness)} mm"
+        return f"{self.model} {num(self.v0)} m/s {num(self.thickness)} mm" + (
+            f" (picture run to {num(thesis_picture_time_us(self.v0))} us)" if self.picture_run else "")
 
     @property
     def ok(self):
@@ -398,7 +411,18 @@ def pass_through(a):
 
 
 def case_command(exe, c, a):
-    return ([exe, "--model", c.model, "--velocity", num(c.v0), "--thickness", num(c.thickness)] + pass_through(a) +
+    common = pass_through(a)
+    if c.picture_run:  # the case's own options, but to the thesis' time whatever the stationarity checks say
+        keep, i = [], 0
+        while i < len(common):
+            if common[i] == "--end-time":
+                i += 2
+                continue
+            if not common[i].startswith("--end-time=") and common[i] != "--run-to-end":
+                keep.append(common[i])
+            i += 1
+        common = keep + ["--end-time", num(thesis_picture_time_us(c.v0)), "--run-to-end"]
+    return ([exe, "--model", c.model, "--velocity", num(c.v0), "--thickness", num(c.thickness)] + common +
             ["--json", "--csv", c.csv_path])
 
 
@@ -928,8 +952,15 @@ def write_report(path, cases, exp, thesis, models, a, git, exe, exe_sha, started
     add("")
 
     add("## Debris-cloud pictures\n")
-    add("Final particle state of each case (red: impactor, blue: target; mirrored about the axis; the title gives "
-        "the end time of the run).\n")
+    if any(p.picture_run for p in pictures.values()):
+        add("Particle state of a second run of each case to the thesis' time (`--picture-runs`: lassig --run-to-end "
+            "--end-time 100, 67 at 6591 m/s; red: impactor, blue: target; mirrored about the axis; the title gives its "
+            "time and measures). Picture runs' wall times: " +
+            ", ".join(f"{p.model} {num(p.v0)} m/s {fmt(p.result.get('wall_s'))} s" for p in pictures.values()
+                      if p.picture_run) + ".\n")
+    else:
+        add("Final particle state of each case (red: impactor, blue: target; mirrored about the axis; the title gives "
+            "the end time of the run).\n")
     vs = sorted({c.v0 for c in cases})
     rows = []
     for m in models:
@@ -940,7 +971,7 @@ def write_report(path, cases, exp, thesis, models, a, git, exe, exe_sha, started
                 if c is None:
                     row.append("")
                 elif c.name in pictures:
-                    row.append(f"[t = {fmt(c.result.get('time_us'), 1)} us](pictures/{c.name}.png)")
+                    row.append(f"[t = {fmt(pictures[c.name].result.get('time_us'), 1)} us](pictures/{c.name}.png)")
                 else:
                     row.append("not run" if c.record is None else ("failed" if c.failed else "no picture"))
             rows.append(row)
@@ -1001,6 +1032,9 @@ def parse_args(argv):
     ap.add_argument("--retry-failed", action="store_true", help="rerun cached failed cases")
     ap.add_argument("--report-only", action="store_true", help="run nothing: write the report from the cache")
     ap.add_argument("--no-pictures", action="store_true", help="no debris-cloud pictures")
+    ap.add_argument("--picture-runs", action="store_true",
+                    help="draw each picture from a second run of the case to the thesis' time (100 us; 67 us at "
+                         "6591 m/s; lassig --run-to-end), cached like the cases, instead of the case's final state")
     ap.add_argument("--progress-every", type=float, default=30.0, metavar="S",
                     help="forward lassig's progress line at most every S seconds (negative: never; default 30)")
     a = ap.parse_args(argv)
@@ -1072,6 +1106,12 @@ def main(argv):
             raise BadInput(f"--out: cannot create {out}: {e.strerror}")
         for i, c in enumerate(cases, 1):
             run_case(c, exe, a, git, exe_sha, i, len(cases))
+        picture_cases = {}
+        if a.picture_runs and not a.no_pictures:
+            for i, c in enumerate(cases, 1):
+                pc = Case(c.model, c.v0, c.thickness, out, picture_run=True)
+                run_case(pc, exe, a, git, exe_sha, i, len(cases))
+                picture_cases[c.name] = pc
     except BadInput as e:
         print(f"lassig_report.py: bad input: {e}", file=sys.stderr)
         return 1
@@ -1082,14 +1122,15 @@ def main(argv):
 
     write_results_csv(cases, os.path.join(out, "results.csv"))
     draw_chart(cases, exp, thesis, a.models, os.path.join(out, "v_res.png"), git)
-    pictures = set()
+    pictures = {}  # case name -> the case (or its picture run) the picture shows
     if not a.no_pictures:
         for c in cases:
-            if not c.ok or not os.path.exists(c.csv_path):
+            src = picture_cases.get(c.name, c)
+            if not src.ok or not os.path.exists(src.csv_path):
                 continue
             try:
-                draw_cloud(c, c.picture, git)
-                pictures.add(c.name)
+                draw_cloud(src, c.picture, git)
+                pictures[c.name] = src
             except Exception as e:  # a bad CSV should not stop the report
                 print(f"{c.label}: no picture: {e}", file=sys.stderr)
     report = os.path.join(out, "report.md")
