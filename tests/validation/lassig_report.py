@@ -955,7 +955,8 @@ def write_report(path, cases, exp, thesis, models, a, git, exe, exe_sha, started
     if any(p.picture_run for p in pictures.values()):
         add("Particle state of a second run of each case to the thesis' time (`--picture-runs`: lassig --run-to-end "
             "--end-time 100, 67 at 6591 m/s; red: impactor, blue: target; mirrored about the axis; the title gives its "
-            "time and measures). Picture runs' wall times: " +
+            "time and measures); a case without a finished picture run shows its own final state (the link gives the "
+            "time). Picture runs' wall times: " +
             ", ".join(f"{p.model} {num(p.v0)} m/s {fmt(p.result.get('wall_s'))} s" for p in pictures.values()
                       if p.picture_run) + ".\n")
     else:
@@ -1126,6 +1127,8 @@ def main(argv):
     if not a.no_pictures:
         for c in cases:
             src = picture_cases.get(c.name, c)
+            if not src.ok or not os.path.exists(src.csv_path):
+                src = c  # no picture run (yet): the case's own final state
             if not src.ok or not os.path.exists(src.csv_path):
                 continue
             try:
