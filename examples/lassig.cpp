@@ -379,13 +379,13 @@ measures measure(const S& s, double T, double h, double m_imp, double v0) {
     fv[k] += imp.m[i] * imp.v[i][0];
     r.px += imp.m[i] * imp.v[i][0];
   }
-  double x_front = -1e9;
-  std::vector<std::size_t> inside;  // large fragments inside the target moving forward faster than 2% v0
+  double x_front = -1e9, v_front_frag = 0;  // centroid and velocity of the front large fragment
+  std::vector<std::size_t> inside;          // large fragments inside the target moving forward faster than 2% v0
   for (std::size_t k = 0; k < f.count(); ++k) {
     fx[k] /= fm[k];
     fv[k] /= fm[k];
     if (fm[k] >= 0.01 * m_imp) {
-      x_front = std::max(x_front, fx[k]);
+      if (fx[k] > x_front) x_front = fx[k], v_front_frag = fv[k];
       if (fx[k] > T && fv[k] > 0) r.perforated = true;
       if (fx[k] <= T && fv[k] > 0.02 * v0) inside.push_back(k);
     }
@@ -393,9 +393,6 @@ measures measure(const S& s, double T, double h, double m_imp, double v0) {
   // In flight (file comment, "The run ends"): before perforation any such
   // fragment holds the run; once perforated, only one that could catch the
   // front fragment (no slower than it by more than 2% v0).
-  double v_front_frag = 0;
-  for (std::size_t k = 0; k < f.count(); ++k)
-    if (fm[k] >= 0.01 * m_imp && fx[k] == x_front) v_front_frag = fv[k];
   for (std::size_t k : inside) {
     if (!r.perforated || fv[k] > v_front_frag - 0.02 * v0) r.in_flight = true;
     else ++r.trailing;
@@ -481,11 +478,11 @@ int run(const Target& target_mat, options o, const hvi::io::json_object& setting
   const double h = o.h_mm * 1e-3, T = o.thickness_mm * 1e-3, Rt = o.radius_mm * 1e-3, R = 3.0e-3;
   const auto imp_mat = cards::al1100_o_scaled(o.impactor_strength_scale);
   const shock_speeds cs = impact_shock_sound_speeds(target_mat, imp_mat, o.velocity);
-  if (std::isnan(o.erode_sound_speed))  // not given: the default bound, above every shock state of this impact
-    o.erode_sound_speed = std::max(options::default_erode_sound_speed, erode_margin * std::max(cs.target, cs.impactor));
+  const double erode_floor = erode_margin * std::max(cs.target, cs.impactor);  // above every shock state
+  if (std::isnan(o.erode_sound_speed))  // not given: the default bound
+    o.erode_sound_speed = std::max(options::default_erode_sound_speed, erode_floor);
   if (std::isfinite(o.erode_sound_speed))  // +inf: off; also a restarted run's value (absent there: off)
-    hvi::require_in("", "erode-sound-speed", o.erode_sound_speed,
-                    std::max(1e3, erode_margin * std::max(cs.target, cs.impactor)), 1e8);
+    hvi::require_in("", "erode-sound-speed", o.erode_sound_speed, std::max(1e3, erode_floor), 1e8);
   body<2, I> imp("impactor", imp_mat);
   body<2, Target> tgt("target", target_mat);
   scene::fill_sphere<geometry::axisymmetric>(imp, vec<2>(-R - 0.5 * h, 0), R, h, vec<2>(o.velocity, 0), h);

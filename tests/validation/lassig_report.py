@@ -365,8 +365,8 @@ class Case:
     def __init__(self, model, v0, thickness, out_dir, picture_run=False):
         self.model, self.v0, self.thickness = model, v0, thickness
         self.picture_run = picture_run  # a run to the thesis' picture time (--run-to-end), for the picture only
-        self.name = f"{model}_v{num(v0)}_t{num(thickness)}mm" + ("_picture" if picture_run else "")
         base = f"{model}_v{num(v0)}_t{num(thickness)}mm"
+        self.name = base + ("_picture" if picture_run else "")
         runs = os.path.join(out_dir, "runs")
         self.json_path = os.path.join(runs, self.name + ".json")
         self.csv_path = os.path.join(runs, self.name + ".csv")
@@ -394,6 +394,19 @@ class Case:
         return self.record["result"] if self.ok else None
 
 
+def without_options(args, names):
+    """args without the options in `names`, each given as "--name value" or "--name=value"."""
+    out, i = [], 0
+    while i < len(args):
+        if args[i] in names:
+            i += 2
+            continue
+        if args[i].split("=", 1)[0] not in names:
+            out.append(args[i])
+        i += 1
+    return out
+
+
 def pass_through(a):
     """lassig arguments common to every case, from this script's options."""
     args = []
@@ -413,31 +426,16 @@ def pass_through(a):
 def case_command(exe, c, a):
     common = pass_through(a)
     if c.picture_run:  # the case's own options, but to the thesis' time whatever the stationarity checks say
-        keep, i = [], 0
-        while i < len(common):
-            if common[i] == "--end-time":
-                i += 2
-                continue
-            if not common[i].startswith("--end-time=") and common[i] != "--run-to-end":
-                keep.append(common[i])
-            i += 1
-        common = keep + ["--end-time", num(thesis_picture_time_us(c.v0)), "--run-to-end"]
+        common = [x for x in without_options(common, {"--end-time"}) if x != "--run-to-end"]
+        common += ["--end-time", num(thesis_picture_time_us(c.v0)), "--run-to-end"]
     return ([exe, "--model", c.model, "--velocity", num(c.v0), "--thickness", num(c.thickness)] + common +
             ["--json", "--csv", c.csv_path])
 
 
 def preflight(exe, cases, a):
     """A 0.1 us run of every case at h 1 mm: lassig's input checks, before the long runs."""
-    common = pass_through(a)
     # The preflight replaces --h/--radius/--end-time by cheap values.
-    skip = {"--h", "--radius", "--end-time"}
-    cheap, i = [], 0
-    while i < len(common):
-        if common[i] in skip:
-            i += 2
-            continue
-        cheap.append(common[i])
-        i += 1
+    cheap = without_options(pass_through(a), {"--h", "--radius", "--end-time"})
     mapping = {"model": "--models", "velocity": "--velocities", "thickness": "--thickness",
                "pair-loop": "--pair-loop"}
     seen = set()
