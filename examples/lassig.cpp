@@ -69,6 +69,13 @@
 //  - rear_spall_mass_kg: the target part of the debris;
 //  - rear_bulge_mm: how far the plate's attached material reaches behind
 //    the rear face.
+// Peak velocity (2026-12-23, tests/validation/lassig/v_peak/README.md):
+// v_peak is one particle, the target's rear face thrown off at the
+// free-surface velocity when the shock reaches it. The velocity cap and the
+// through-thickness tensile strength do not change it; the artificial
+// viscosity does (--av-alpha, --av-beta: Monaghan's alpha and beta,
+// hvi::sph_options, scene options kept in restart files), and it does not
+// converge with h.
 // Numerics: 2D axisymmetric with --axisymmetric-form conservative and
 // --energy-form symmetric by default (as whipple_shield), since 2026-12-13.
 // --pair-loop symmetric (hvi::pair_loop; lassig's default since 2026-12-22,
@@ -282,6 +289,9 @@ struct options {
   std::string pair_loop = "symmetric";  ///< default since 2026-12-22 (file comment)
   std::string integrator = "midpoint";  ///< hvi::sph_options::integrator
   double cfl = hvi::sph_options{}.cfl;  ///< hvi::sph_options::cfl (for time-step convergence checks)
+  /// Monaghan viscosity coefficients, hvi::sph_options::alpha and beta (the v_peak study: file comment, "Peak
+  /// velocity").
+  double av_alpha = hvi::sph_options{}.alpha, av_beta = hvi::sph_options{}.beta;
   std::vector<std::string> sets;
   // Run control and output (from the command line, also on restart).
   std::string csv;
@@ -307,6 +317,8 @@ struct options {
       << " impactor_strength_scale=" << impactor_strength_scale << " energy_correction=" << (energy_correction ? 1 : 0);
     if (integrator != "midpoint") s << " integrator=" << integrator;  // files of the midpoint rule keep their first line
     if (cfl != hvi::sph_options{}.cfl) s << " cfl=" << cfl;               // likewise those at the default CFL factor
+    if (av_alpha != hvi::sph_options{}.alpha) s << " av_alpha=" << av_alpha;  // likewise at the default viscosity
+    if (av_beta != hvi::sph_options{}.beta) s << " av_beta=" << av_beta;
     if (std::isfinite(erode_sound_speed)) s << " erode_sound_speed=" << erode_sound_speed;  // likewise without it
     if (grade_from_mm > 0)  // likewise those of a uniform lattice
       s << " grade_from_mm=" << grade_from_mm << " grade_max=" << grade_max << " grade_growth=" << grade_growth;
@@ -321,6 +333,8 @@ struct options {
     // Written only when not the default (scene_line), so absent means the default, whatever the command line says.
     integrator = "midpoint";
     cfl = hvi::sph_options{}.cfl;
+    av_alpha = hvi::sph_options{}.alpha;
+    av_beta = hvi::sph_options{}.beta;
     erode_sound_speed = INFINITY;
     grade_from_mm = 0.0;
     grade_max = 4.0;
@@ -342,6 +356,8 @@ struct options {
                                        else if (k == "pair_loop") pair_loop = v;
                                        else if (k == "integrator") integrator = v;
                                        else if (k == "cfl") cfl = std::stod(v);
+                                       else if (k == "av_alpha") av_alpha = std::stod(v);
+                                       else if (k == "av_beta") av_beta = std::stod(v);
                                        else if (k == "erode_sound_speed") erode_sound_speed = std::stod(v);
                                        else if (k == "grade_from_mm") grade_from_mm = std::stod(v);
                                        else if (k == "grade_max") grade_max = std::stod(v);
@@ -509,6 +525,8 @@ int run(const Target& target_mat, options o, const hvi::io::json_object& setting
   so.pairs = hvi_examples::pair_loop_of(o.pair_loop);
   so.integrator = o.integrator == "leapfrog" ? time_integrator::leapfrog : time_integrator::midpoint;
   so.cfl = o.cfl;
+  so.alpha = o.av_alpha;
+  so.beta = o.av_beta;
   solver<policies<geometry::axisymmetric, kernel::cubic_bspline, boundary::fixed_velocity>, I, Target> s(
       so, std::move(imp), std::move(tgt), bc);
   const double t_end = o.end_time_us * 1e-6, t_min = 2.0 * T / o.velocity;
@@ -596,7 +614,7 @@ int run(const Target& target_mat, options o, const hvi::io::json_object& setting
   j.set("model", o.model).set("axisymmetric_form", o.axisymmetric_form).set("energy_form", o.energy_form);
   j.set("energy_correction", o.energy_correction);
   j.set("pair_loop", o.pair_loop);
-  j.set("integrator", o.integrator).set("cfl", o.cfl);
+  j.set("integrator", o.integrator).set("cfl", o.cfl).set("av_alpha", o.av_alpha).set("av_beta", o.av_beta);
   j.set("velocity_mps", o.velocity).set("thickness_mm", o.thickness_mm);
   j.set("settings", settings).set("impactor_strength_scale", o.impactor_strength_scale);
   j.set("grade_from_mm", o.grade_from_mm).set("grade_max", o.grade_max).set("grade_growth", o.grade_growth);
@@ -681,6 +699,13 @@ int main(int argc, char** argv) {
                  "CFL safety factor of the time step, 0.001-1 (hvi::sph_options::cfl; a smaller one checks that a "
                  "result is converged in dt)")
       ->capture_default_str();
+  app.add_option("--av-alpha", o.av_alpha,
+                 "linear Monaghan artificial-viscosity coefficient, 0-10 (hvi::sph_options::alpha; the v_peak "
+                 "study)")
+      ->capture_default_str();
+  app.add_option("--av-beta", o.av_beta,
+                 "quadratic Monaghan artificial-viscosity coefficient, 0-20 (hvi::sph_options::beta)")
+      ->capture_default_str();
   app.add_option("--impactor-strength-scale", o.impactor_strength_scale,
                  "factor on the Al 1100-O impactor's yield (Y0, Ymax, Y_p; sensitivity to its unverified "
                  "Steinberg-Guinan hardening constants), 0.1-10")
@@ -706,6 +731,8 @@ int main(int argc, char** argv) {
     hvi::require_in("", "max-velocity-factor", o.max_velocity_factor, 1.0, 100.0);
     hvi::require_in("", "impactor-strength-scale", o.impactor_strength_scale, 0.1, 10.0);
     hvi::require_in("", "cfl", o.cfl, 1e-3, 1.0);
+    hvi::require_in("", "av-alpha", o.av_alpha, 0.0, 10.0);
+    hvi::require_in("", "av-beta", o.av_beta, 0.0, 20.0);
     if (std::isnan(o.grade_from_mm))  // not given (a restart file always holds its own)
       o.grade_from_mm = o.radius_mm > options::default_grade_from_mm ? options::default_grade_from_mm : 0.0;
     hvi::require_in("", "grade-from", o.grade_from_mm, 0.0, o.radius_mm);

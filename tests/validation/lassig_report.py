@@ -920,7 +920,9 @@ def write_report(path, cases, exp, thesis, models, a, git, exe, exe_sha, started
     add("## Peak velocity at 5370 and 6591 m/s\n")
     add("hvi's v_peak (largest particle velocity) against the experiment's peak debris-cloud velocity and the "
         "thesis' bracketed Autodyn v_peak (the thesis attributes its excess to spallation); overshoot = "
-        "(v_peak - experiment) / experiment.\n")
+        "(v_peak - experiment) / experiment. Why hvi's v_peak overshoots (the rear face's free-surface velocity "
+        "at the shock's breakout, one particle; not the cap, the failure model or the tensile instability): "
+        "tests/validation/lassig/v_peak/README.md.\n")
     rows = []
     for c in sorted(cases, key=lambda c: (models.index(c.model), c.v0)):
         if abs(c.thickness - EXPERIMENT_THICKNESS_MM) > 1e-9 or c.v0 < FRONT_MEASURE_FROM_MPS:
