@@ -75,7 +75,8 @@
 // through-thickness tensile strength do not change it; the artificial
 // viscosity does (--av-alpha, --av-beta: Monaghan's alpha and beta,
 // hvi::sph_options, scene options kept in restart files), and it does not
-// converge with h.
+// converge with h. --artificial-stress EPS (Monaghan 2000; 0, off, by
+// default) is the tensile-instability probe.
 // Numerics: 2D axisymmetric with --axisymmetric-form conservative and
 // --energy-form symmetric by default (as whipple_shield), since 2026-12-13.
 // --pair-loop symmetric (hvi::pair_loop; lassig's default since 2026-12-22,
@@ -292,6 +293,9 @@ struct options {
   /// Monaghan viscosity coefficients, hvi::sph_options::alpha and beta (the v_peak study: file comment, "Peak
   /// velocity").
   double av_alpha = hvi::sph_options{}.alpha, av_beta = hvi::sph_options{}.beta;
+  /// Monaghan's artificial stress epsilon, hvi::sph_options::artificial_stress (0: off, the default; the
+  /// v_peak study's tensile-instability probe).
+  double artificial_stress = 0.0;
   std::vector<std::string> sets;
   // Run control and output (from the command line, also on restart).
   std::string csv;
@@ -319,6 +323,7 @@ struct options {
     if (cfl != hvi::sph_options{}.cfl) s << " cfl=" << cfl;               // likewise those at the default CFL factor
     if (av_alpha != hvi::sph_options{}.alpha) s << " av_alpha=" << av_alpha;  // likewise at the default viscosity
     if (av_beta != hvi::sph_options{}.beta) s << " av_beta=" << av_beta;
+    if (artificial_stress != 0.0) s << " artificial_stress=" << artificial_stress;
     if (std::isfinite(erode_sound_speed)) s << " erode_sound_speed=" << erode_sound_speed;  // likewise without it
     if (grade_from_mm > 0)  // likewise those of a uniform lattice
       s << " grade_from_mm=" << grade_from_mm << " grade_max=" << grade_max << " grade_growth=" << grade_growth;
@@ -335,6 +340,7 @@ struct options {
     cfl = hvi::sph_options{}.cfl;
     av_alpha = hvi::sph_options{}.alpha;
     av_beta = hvi::sph_options{}.beta;
+    artificial_stress = 0.0;
     erode_sound_speed = INFINITY;
     grade_from_mm = 0.0;
     grade_max = 4.0;
@@ -358,6 +364,7 @@ struct options {
                                        else if (k == "cfl") cfl = std::stod(v);
                                        else if (k == "av_alpha") av_alpha = std::stod(v);
                                        else if (k == "av_beta") av_beta = std::stod(v);
+                                       else if (k == "artificial_stress") artificial_stress = std::stod(v);
                                        else if (k == "erode_sound_speed") erode_sound_speed = std::stod(v);
                                        else if (k == "grade_from_mm") grade_from_mm = std::stod(v);
                                        else if (k == "grade_max") grade_max = std::stod(v);
@@ -527,6 +534,7 @@ int run(const Target& target_mat, options o, const hvi::io::json_object& setting
   so.cfl = o.cfl;
   so.alpha = o.av_alpha;
   so.beta = o.av_beta;
+  so.artificial_stress = o.artificial_stress;
   solver<policies<geometry::axisymmetric, kernel::cubic_bspline, boundary::fixed_velocity>, I, Target> s(
       so, std::move(imp), std::move(tgt), bc);
   const double t_end = o.end_time_us * 1e-6, t_min = 2.0 * T / o.velocity;
@@ -614,7 +622,8 @@ int run(const Target& target_mat, options o, const hvi::io::json_object& setting
   j.set("model", o.model).set("axisymmetric_form", o.axisymmetric_form).set("energy_form", o.energy_form);
   j.set("energy_correction", o.energy_correction);
   j.set("pair_loop", o.pair_loop);
-  j.set("integrator", o.integrator).set("cfl", o.cfl).set("av_alpha", o.av_alpha).set("av_beta", o.av_beta);
+  j.set("integrator", o.integrator).set("cfl", o.cfl).set("av_alpha", o.av_alpha).set("av_beta", o.av_beta)
+      .set("artificial_stress", o.artificial_stress);
   j.set("velocity_mps", o.velocity).set("thickness_mm", o.thickness_mm);
   j.set("settings", settings).set("impactor_strength_scale", o.impactor_strength_scale);
   j.set("grade_from_mm", o.grade_from_mm).set("grade_max", o.grade_max).set("grade_growth", o.grade_growth);
@@ -706,6 +715,10 @@ int main(int argc, char** argv) {
   app.add_option("--av-beta", o.av_beta,
                  "quadratic Monaghan artificial-viscosity coefficient, 0-20 (hvi::sph_options::beta)")
       ->capture_default_str();
+  app.add_option("--artificial-stress", o.artificial_stress,
+                 "Monaghan artificial stress epsilon against the tensile instability, 0-1 (0: off; 0.3 is "
+                 "Monaghan's value; hvi::sph_options::artificial_stress)")
+      ->capture_default_str();
   app.add_option("--impactor-strength-scale", o.impactor_strength_scale,
                  "factor on the Al 1100-O impactor's yield (Y0, Ymax, Y_p; sensitivity to its unverified "
                  "Steinberg-Guinan hardening constants), 0.1-10")
@@ -733,6 +746,7 @@ int main(int argc, char** argv) {
     hvi::require_in("", "cfl", o.cfl, 1e-3, 1.0);
     hvi::require_in("", "av-alpha", o.av_alpha, 0.0, 10.0);
     hvi::require_in("", "av-beta", o.av_beta, 0.0, 20.0);
+    hvi::require_in("", "artificial-stress", o.artificial_stress, 0.0, 1.0);
     if (std::isnan(o.grade_from_mm))  // not given (a restart file always holds its own)
       o.grade_from_mm = o.radius_mm > options::default_grade_from_mm ? options::default_grade_from_mm : 0.0;
     hvi::require_in("", "grade-from", o.grade_from_mm, 0.0, o.radius_mm);

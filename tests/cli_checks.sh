@@ -206,15 +206,15 @@ else
 fi
 # The viscosity coefficients are scene too: a restart keeps the file's (its own --av-alpha is ignored),
 # and they change the run.
-lv="--model DM2 --h 0.8 --radius 10 --thickness 5 --av-alpha 2 --av-beta 3"
+lv="--model DM2 --h 0.8 --radius 10 --thickness 5 --av-alpha 2 --av-beta 3 --artificial-stress 0.3"
 "$bin/lassig" $lv --end-step 600 --final-state "$tmp/LVA" --quiet >/dev/null
 "$bin/lassig" $lv --end-step 300 --checkpoint-every 300 --checkpoint-dir "$tmp/LVD" --quiet >/dev/null
 "$bin/lassig" --restart "$tmp/LVD/checkpoint_00000300.bin" --av-alpha 1 --end-step 600 --final-state "$tmp/LVB" --quiet >/dev/null
 "$bin/lassig" --model DM2 --h 0.8 --radius 10 --thickness 5 --end-step 600 --final-state "$tmp/LVC" --quiet >/dev/null
-if cmp -s "$tmp/LVA" "$tmp/LVB" && ! cmp -s "$tmp/LVA" "$tmp/LVC" && grep -aq 'av_alpha=2 av_beta=3' "$tmp/LVD/checkpoint_00000300.bin"; then
+if cmp -s "$tmp/LVA" "$tmp/LVB" && ! cmp -s "$tmp/LVA" "$tmp/LVC" && grep -aq 'av_alpha=2 av_beta=3 artificial_stress=0.2999' "$tmp/LVD/checkpoint_00000300.bin"; then
   pass=$((pass + 1))
 else
-  echo "FAIL: lassig --av-alpha/--av-beta: restart differs from the uninterrupted run, or the coefficients change nothing"; fail=$((fail + 1))
+  echo "FAIL: lassig --av-alpha/--av-beta/--artificial-stress: restart differs from the uninterrupted run, or the coefficients change nothing"; fail=$((fail + 1))
 fi
 # The same on a graded lattice: the restart file holds the grading (the restart's --grade-from is ignored).
 lg="--model DM2 --h 0.8 --radius 30 --thickness 5 --grade-from 10"
@@ -311,6 +311,7 @@ expect_exit 1 "integrator" "$bin/lassig" --model DM2 --velocity 3100 --integrato
 expect_exit 1 "parameter cfl" "$bin/lassig" --model DM2 --velocity 3100 --cfl 0
 expect_exit 1 "parameter av-alpha" "$bin/lassig" --model DM2 --velocity 3100 --av-alpha -1
 expect_exit 1 "parameter av-beta" "$bin/lassig" --model DM2 --velocity 3100 --av-beta 21
+expect_exit 1 "parameter artificial-stress" "$bin/lassig" --model DM2 --velocity 3100 --artificial-stress 2
 expect_exit 1 "parameter restart" "$bin/flyer_plate" --restart "$tmp/IA"
 expect_exit 1 "parameter restart" "$bin/ifpi" --restart "$tmp/FA"
 expect_exit 1 "parameter restart" "$bin/pysph_impact" --restart "$tmp/IA"

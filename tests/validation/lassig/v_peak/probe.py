@@ -38,6 +38,7 @@ VARIANTS = [
     ("alpha 2", ["--av-alpha", "2"]),
     ("beta 1", ["--av-beta", "1"]),
     ("beta 4", ["--av-beta", "4"]),
+    ("artificial stress 0.3", ["--artificial-stress", "0.3"]),
     ("tensile_11 x0.5", ["--set", "tensile_11_Pa=@0.5"]),
     ("tensile_11 x2", ["--set", "tensile_11_Pa=@2"]),
     ("tensile_22,33 x0.75", ["--set", "tensile_22_Pa=@0.75", "--set", "tensile_33_Pa=@0.75"]),
