@@ -22,8 +22,9 @@
 // points ("Erosion" below: not the default, because at 6591 m/s it erodes
 // debris too). With it the DM2 set at h = 0.15 mm has been run
 // (tests/validation/lassig/h015_e9/). It perforates at 2052-2453 m/s, where
-// the experiment did not. DM1 remains a runaway (same file, "DM1: the
-// runaway, traced").
+// the experiment did not. DM1 was a runaway (same file, "DM1: the runaway,
+// traced") until its two decisions of 2026-12-23 (the log volumetric
+// rebuild and in-plane kinking, hvi::cards::dm1_spec(); session 19 there).
 // --set NAME=VALUE overrides target-card constants (the thesis'
 // sensitivity variants). --impactor-strength-scale K multiplies the
 // impactor's Steinberg-Guinan yield (Y0, Ymax, Y_p) by K: the Al 1100-O

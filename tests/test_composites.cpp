@@ -135,9 +135,32 @@ TEST_CASE("composites: the unit cube stays stress-free after in-plane failure (f
     CHECK(std::abs(p.back().pressure) < 2e3);
   };
   check(cards::dm0(), "DM0", 2e3);  // the iteration's own tolerance is 1 kPa
-  check(cards::dm1(), "DM1", 2e3);
+  check(cards::build(cards::dm1_thesis_spec()), "DM1 (Table 7.1 as printed: Eq. 4-3 rebuild, no kinking)", 2e3);
   check(cards::dm2(), "DM2", 7e7);
   check(cards::im4(), "IM4", 7e7);
+  // DM1 with its default log rebuild (orthotropic_coupling.hpp, "Which
+  // volumetric strain") is not stress-free after failure: its 22 direction
+  // keeps its stored 1.15 GPa effective stress, which holds the point on the
+  // top of its Chen master curve (sqrt(1.5 a22) x 1.15 = 1.41 GPa), and the
+  // lateral stress 11 then has a maximum of about -0.6 MPa over the lateral
+  // strains (a scan, composite_design.md session 19): the driver ends 12.6
+  // MPa off at the failure step and within about 1-1.5 MPa after it (0.1% of
+  // the peak). Measured, not a target; what is checked is that it stays
+  // bounded, as the runaway this test was written for did not (lateral
+  // strain 70, residual 2e16 Pa).
+  unit_cube_options o;
+  o.test = "in-plane-tension";
+  o.max_strain = 0.04;
+  o.steps = 4000;
+  double resid = 0;
+  const auto p = run_unit_cube(cards::dm1(), o, resid);
+  double lat = 0;
+  for (const auto& q : p) lat = std::max({lat, std::abs(q.lat[0]), std::abs(q.lat[1])});
+  INFO("DM1: residual " << resid << " Pa, largest lateral strain " << lat << ", end pressure " << p.back().pressure);
+  CHECK(resid < 2e7);
+  CHECK(lat < 0.03);
+  CHECK(p.back().stress == 0.0);
+  CHECK(std::abs(p.back().pressure) < 1e6);
 }
 
 TEST_CASE("composites: DM1 in-plane shear reaches the 55 MPa strength (Fig. 7.2)", "[composites][unit_cube]") {
@@ -340,6 +363,45 @@ TEST_CASE("composites: Anderson split is exact for a linear EOS and matches Eq. 
   CHECK(eos::pressure_of(s) == Approx(pe - coupling).epsilon(1e-12));  // Eq. 4-8
   // Shears are C44 gamma23 etc.
   CHECK(s(3) == Approx(C(3, 3) * ed(3)));
+}
+
+TEST_CASE("composites: the Anderson split rebuilds the accumulated strain at large volume change",
+          "[composites][eos]") {
+  // Uniaxial strain through the thickness, as a shock or an expanding debris
+  // point sees it: the accumulated (log) strain is (ln(rho0/rho), 0, 0), hvi
+  // stores its deviator. The stress deviator must be that of C times the
+  // strain itself, whatever the EOS; with Eq. 4-3's rho0/rho - 1 in the
+  // rebuild it was off by (eps_vol - ln(rho0/rho))/3 dev(C d): GPa at 1.8
+  // rho0 and 0.5 rho0 (orthotropic_coupling.hpp, "Which volumetric strain").
+  auto check = [](const auto& m) {
+    const auto& c = m.coupling;
+    const auto& C = c.stiffness();
+    const double rho0 = c.rho0();
+    for (double ratio : {0.2, 0.5, 0.9, 1.1, 1.8}) {
+      const double rho = rho0 * ratio;
+      voigt::vector eps = voigt::vector::Zero();
+      eps(0) = std::log(rho0 / rho);
+      const voigt::vector s = c.stress(eos::strain_deviator(eps), rho, 0.0);
+      const voigt::vector want = eos::strain_deviator(C * eps);  // dev(C eps): strain_deviator is the same operation
+      const voigt::vector got = eos::strain_deviator(s);
+      INFO(m.name << " rho/rho0 = " << ratio << ": stress deviator " << got.transpose() << ", dev(C eps) "
+                  << want.transpose());
+      CHECK((got - want).norm() <= 1e-9 * want.norm());
+      // and the mean is Eq. 4-8's, with the trace-free deviatoric strain
+      const voigt::vector ed = eos::strain_deviator(eps);
+      const double coupling = ((C(0, 0) + C(0, 1) + C(0, 2)) * ed(0) + (C(0, 1) + C(1, 1) + C(1, 2)) * ed(1) +
+                               (C(0, 2) + C(1, 2) + C(2, 2)) * ed(2)) / 3.0;
+      CHECK(eos::pressure_of(s) == Approx(c.eos().evaluate(rho, 0.0).p - coupling).epsilon(1e-9));
+    }
+  };
+  check(cards::dm1());  // shock EOS, HB26's stiffness; DM1's default
+  auto k = cards::kfrp_spec();
+  cards::set(k, "volumetric_rebuild", 1);
+  check(cards::build(k));  // polynomial EOS, Kevlar-epoxy's stiffness
+  CHECK(cards::dm1().coupling.log_volumetric_rebuild());
+  CHECK_FALSE(cards::dm2().coupling.log_volumetric_rebuild());
+  cards::set(k, "volumetric_rebuild", 2);
+  CHECK_THROWS_WITH(cards::build(k), Catch::Contains("volumetric_rebuild"));
 }
 
 TEST_CASE("composites: orthotropic softening dissipates G per unit crack area; coupling on increments",

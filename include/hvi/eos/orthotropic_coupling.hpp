@@ -11,6 +11,8 @@
 ///
 ///     sigma = C eps_d + (eps_vol/3) C d - (p_eos(rho, e) + K_eff eps_vol) d,
 ///
+/// (in these two C-terms eps_vol is, as an option, ln(rho0/rho), the trace
+/// of the strain hvi accumulates; see "Which volumetric strain" below),
 /// d = (1, 1, 1, 0, 0, 0), K_eff = (C11+C22+C33+2(C12+C23+C13))/9 (Eq. 4-7):
 /// the orthotropic stress of the elastic strain eps_d + eps_vol d/3 with its
 /// linear volumetric pressure -K_eff eps_vol replaced by the EOS pressure. Its
@@ -20,6 +22,33 @@
 ///                                        + (C13+C23+C33) e33_d],
 ///
 /// and for a linear EOS p_eos = -K_eff eps_vol it is C eps exactly.
+///
+/// Which volumetric strain rebuilds the total strain (hvi's option,
+/// 2026-12-23; `set_log_volumetric_rebuild`, the cards' `volumetric_rebuild`).
+/// hvi accumulates eps_d from the rate of deformation, made trace-free
+/// (log-strain increments); the trace it drops is exactly ln(rho0/rho) (the
+/// density follows rho_{n+1} = rho_n exp(-tr dE)). Eq. 4-5 rebuilds the total
+/// strain as eps_d + eps_vol d / 3. With eps_vol = ln(rho0/rho) in the two
+/// C-terms of `stress`, the stress is C times the accumulated strain, its
+/// linear volumetric pressure replaced by the EOS. With Eq. 4-3's rho0/rho - 1
+/// (the default, the thesis as printed) the difference, second order in the
+/// strain, enters every direction as an isotropic strain (eps_vol -
+/// ln(rho0/rho))/3, and its deviatoric stress is that times dev(C d).
+/// HB26's in-plane rows of C d are five times its through-thickness row, so
+/// this is large:
+///  - at 1.8 rho0 (a 5 km/s shock), 0.048 of in-plane strain: GPa of in-plane
+///    stress;
+///  - at 0.09 rho0 (expanded debris), 2.6: tens of GPa of "stress" in a point
+///    that is flying apart.
+/// That is what ran DM1 away in the Laessig runs. At 6591 m/s, h = 0.5 mm the
+/// velocity cap removed 2.9e251 J, against 0 J with the log rebuild
+/// (tests/data/composite_design.md, session 19), and DM1's card uses it by
+/// default. The mean stress does not depend on the choice (the two C-terms
+/// cancel in it), so Eq. 4-8 holds either way. The EOS keeps its own
+/// measure, p_eos(rho, e). The other cards keep Eq. 4-3 until their verified
+/// unit-cube figures and the DM2 Laessig set at h = 0.15 mm have been redone
+/// with it. Test: "composites: the Anderson split rebuilds the accumulated
+/// strain at large volume change".
 /// (Eq. 4-8 as printed carries a minus sign in front of p(eps_vol, e) because
 /// the thesis writes the EOS as a function of eps_vol < 0 in compression; hvi's
 /// EOS pressure is positive in compression.)
@@ -93,6 +122,12 @@ class orthotropic_coupling {
   /// Reference density [kg/m^3].
   real rho0() const noexcept { return eos_.rho0(); }
 
+  /// Which volumetric strain `stress` rebuilds the total strain with: false
+  /// (the default), Eq. 4-3's rho0/rho - 1; true, ln(rho0/rho), the trace of
+  /// the strain hvi accumulates (file comment, "Which volumetric strain").
+  void set_log_volumetric_rebuild(bool on) noexcept { log_rebuild_ = on; }
+  /// True when `stress` rebuilds with ln(rho0/rho).
+  bool log_volumetric_rebuild() const noexcept { return log_rebuild_; }
   /// Volumetric strain of Eq. 4-3, rho0/rho - 1 (negative in compression).
   real volumetric_strain(real rho) const noexcept { return eos_.rho0() / rho - 1.0; }
 
@@ -100,7 +135,8 @@ class orthotropic_coupling {
   /// `eps_d` (its normal trace is ignored: it is made trace-free), density
   /// rho and specific internal energy e. See the file comment.
   voigt::vector stress(const voigt::vector& eps_d, real rho, real e) const noexcept {
-    const real ev = volumetric_strain(rho);
+    // The rebuild's volumetric strain (file comment, "Which volumetric strain").
+    const real ev = log_rebuild_ ? std::log(eos_.rho0() / rho) : volumetric_strain(rho);
     const real pe = eos_.evaluate(rho, e).p;
     voigt::vector s = voigt::orthotropic_times(el_.stiffness(), strain_deviator(eps_d)) + (ev / 3.0) * Cd_;
     const real shift = pe + K_ * ev;
@@ -136,6 +172,7 @@ class orthotropic_coupling {
   Eos eos_;
   voigt::vector Cd_ = voigt::vector::Zero();
   real K_ = 0;
+  bool log_rebuild_ = false;
 };
 
 }  // namespace hvi::eos

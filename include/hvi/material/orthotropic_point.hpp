@@ -425,6 +425,7 @@ struct orthotropic_material {
     out.set("reference_temperature_K", T0);
     out.set("in_plane_kink_stress_Pa", kink_stress);
     out.set("crack_unloading", unload_before_opening ? 1 : 0);
+    out.set("volumetric_rebuild", coupling.log_volumetric_rebuild() ? 1 : 0);
     strength.describe(out);
     failure.describe(out);
   }

@@ -61,6 +61,11 @@ struct formulation {
   /// the crack opens; 0 (default) opens the crack at once (composite_design.md,
   /// 2026-12-20: measured, not the default).
   int crack_unloading = 0;
+  /// eos::orthotropic_coupling::set_log_volumetric_rebuild: 1 rebuilds the
+  /// total strain with ln(rho0/rho), the trace of the accumulated strain; 0
+  /// with Eq. 4-3's rho0/rho - 1 (the default but for DM1; why:
+  /// orthotropic_coupling.hpp, "Which volumetric strain").
+  int volumetric_rebuild = 0;
 };
 
 /// A data card with its formulation switches, as `set()` edits it.
@@ -94,6 +99,7 @@ template <class M>
 void apply_common_form(M& m, std::string_view owner, const formulation& f) {
   m.kink_stress = kink_of(owner, f);
   m.unload_before_opening = mode_in(owner, "crack_unloading", f.crack_unloading, 1) == 1;
+  m.coupling.set_log_volumetric_rebuild(mode_in(owner, "volumetric_rebuild", f.volumetric_rebuild, 1) == 1);
 }
 
 inline strength::chen_yield build_chen(std::string_view owner, const data::chen_yield_constants& k,
@@ -289,6 +295,7 @@ inline bool set_softening(data::orthotropic_softening_constants& k, std::string_
 inline bool set_formulation_common(formulation& f, std::string_view n, double v) {
   if (n == "in_plane_kink_stress_Pa") f.in_plane_kink_stress_Pa = v;
   else if (n == "crack_unloading") f.crack_unloading = static_cast<int>(v);
+  else if (n == "volumetric_rebuild") f.volumetric_rebuild = static_cast<int>(v);
   else return false;
   return true;
 }
@@ -312,7 +319,7 @@ inline void set(composite_spec<data::shock_chen_softening>& s, std::string_view 
       detail::set_softening(s.data.failure, name, v))
     return;
   detail::unknown_setting(s.data.name, name,
-                          "the common keys (E11_Pa ...), in_plane_kink_stress_Pa, crack_unloading, c0_mps, s1, gruneisen, a11..a66, master_stress_Pa[i], "
+                          "the common keys (E11_Pa ...), in_plane_kink_stress_Pa, crack_unloading, volumetric_rebuild, c0_mps, s1, gruneisen, a11..a66, master_stress_Pa[i], "
                           "master_plastic_strain[i], fracture_energy_*_Jm2, damage_coupling, chen_pressure_mode, "
                           "master_extension");
 }
@@ -330,7 +337,7 @@ inline void set(composite_spec<data::shock_von_mises_material_stress>& s, std::s
   else if (name == "max_residual_shear_Pa") s.data.failure.max_residual_shear = v * Pa;
   else
     detail::unknown_setting(s.data.name, name,
-                            "the common keys (E11_Pa ...), in_plane_kink_stress_Pa, crack_unloading, c0_mps, s1, gruneisen, yield_stress_Pa, "
+                            "the common keys (E11_Pa ...), in_plane_kink_stress_Pa, crack_unloading, volumetric_rebuild, c0_mps, s1, gruneisen, yield_stress_Pa, "
                             "shear_modulus_Pa, von_mises_mode, residual_shear_fraction, max_residual_shear_Pa");
 }
 
@@ -341,15 +348,38 @@ inline void set(composite_spec<data::polynomial_chen_softening>& s, std::string_
       detail::set_softening(s.data.failure, name, v))
     return;
   detail::unknown_setting(s.data.name, name,
-                          "the common keys (E11_Pa ...), in_plane_kink_stress_Pa, crack_unloading, A1_Pa, A2_Pa, A3_Pa, B0, B1, T1_Pa, T2_Pa, a11..a66, "
+                          "the common keys (E11_Pa ...), in_plane_kink_stress_Pa, crack_unloading, volumetric_rebuild, A1_Pa, A2_Pa, A3_Pa, B0, B1, T1_Pa, T2_Pa, a11..a66, "
                           "master_stress_Pa[i], master_plastic_strain[i], fracture_energy_*_Jm2, damage_coupling, "
                           "chen_pressure_mode, master_extension");
 }
 
 /// The spec of DM0 (Table A.1).
 inline composite_spec<data::shock_chen_softening> dm0_spec() { return {data::dm0(), {}}; }
-/// The spec of DM1 (Table 7.1).
-inline composite_spec<data::shock_chen_softening> dm1_spec() { return {data::dm1(), {}}; }
+/// The spec of DM1 (Table 7.1) with hvi's two DM1 formulation decisions
+/// (tests/data/composite_design.md, session 19), both against the runaway
+/// of DM1's Laessig runs (kinetic energy removed by the velocity cap, h =
+/// 0.5 mm, Eq. 4-3 rebuild and no kinking: 2.9e251 J at 6591 m/s, 965 J at
+/// 2438 m/s against its 915 J impact energy):
+///   - volumetric_rebuild = 1: ln(rho0/rho) rebuilds the total strain
+///     (orthotropic_coupling.hpp, "Which volumetric strain"); alone it takes
+///     the cap to 0 J at 5370 and 6591 m/s but leaves 164 kJ at 3100 m/s, from
+///     a front-face point whose in-plane compression the Chen return mapping
+///     climbs the linear master extension to meet (74 GPa at 0.39 rho0);
+///   - in_plane_kink_stress_Pa = 12 MPa: the in-plane compressive strength of
+///     the same laminate by ply micro-buckling, DM2's decision and source
+///     (Attwood et al. 2015, dm2_spec()); with it the cap removes 0 J at
+///     3100-6591 m/s and 228 J at 2052 m/s.
+/// The thesis' literal card is `dm1_thesis_spec()`.
+inline composite_spec<data::shock_chen_softening> dm1_spec() {
+  composite_spec<data::shock_chen_softening> s{data::dm1(), {}};
+  s.form.volumetric_rebuild = 1;
+  s.form.in_plane_kink_stress_Pa = 12e6;
+  return s;
+}
+/// DM1 as Table 7.1 reads without hvi's decisions (Eq. 4-3 rebuild, no
+/// in-plane kinking); kept for comparison (`lassig --model DM1 --set
+/// volumetric_rebuild=0 --set in_plane_kink_stress_Pa=0` gives the same card).
+inline composite_spec<data::shock_chen_softening> dm1_thesis_spec() { return {data::dm1(), {}}; }
 /// The spec of DM2 (Table 7.4) with hvi's two DM2 formulation decisions
 /// (tests/data/composite_design.md, "DM2 after the Laessig runs"):
 ///   - von_mises_mode = 2 (inactive): a perfectly plastic 10 MPa cap on the
