@@ -15,6 +15,13 @@ using Catch::Matchers::Contains;
 
 namespace {
 
+/// The coupling term of Eq. 4-8 written out from the stiffness (the tests'
+/// own oracle, independent of orthotropic_coupling::coupling_pressure).
+double eq_4_8_coupling(const voigt::matrix& C, const voigt::vector& ed) {
+  return ((C(0, 0) + C(0, 1) + C(0, 2)) * ed(0) + (C(0, 1) + C(1, 1) + C(1, 2)) * ed(1) +
+          (C(0, 2) + C(1, 2) + C(2, 2)) * ed(2)) / 3.0;
+}
+
 template <class M>
 std::vector<unit_cube_sample> cube(const M& m, const std::string& test, double max_strain, long steps = 2000) {
   unit_cube_options o;
@@ -113,7 +120,7 @@ TEST_CASE("composites: the unit cube stays stress-free after in-plane failure (f
   // 2e16 Pa (epsbar_p 11.8), DM0 in NaN, and DM2/IM4 drifted 0.5% laterally
   // per step. DM2/IM4 keep one step with a 68 MPa residual at the failure
   // kink (6% of the 1.15 GPa peak), then the faces are free again.
-  auto check = [](const auto& m, const char* name, double resid_max) {
+  auto check = [](const auto& m, const char* name, double resid_max, double p_max = 2e3) {
     unit_cube_options o;
     o.test = "in-plane-tension";
     o.max_strain = 0.04;
@@ -132,7 +139,7 @@ TEST_CASE("composites: the unit cube stays stress-free after in-plane failure (f
     CHECK(lat < 0.03);  // Poisson strains of a 2-3% stretch, no runaway
     CHECK(p.back().epsbar == Approx(p[k_fail].epsbar).margin(1e-3));
     CHECK(p.back().stress == 0.0);
-    CHECK(std::abs(p.back().pressure) < 2e3);
+    CHECK(std::abs(p.back().pressure) < p_max);
   };
   check(cards::dm0(), "DM0", 2e3);  // the iteration's own tolerance is 1 kPa
   check(cards::build(cards::dm1_thesis_spec()), "DM1 (Table 7.1 as printed: Eq. 4-3 rebuild, no kinking)", 2e3);
@@ -148,19 +155,7 @@ TEST_CASE("composites: the unit cube stays stress-free after in-plane failure (f
   // the peak). Measured, not a target; what is checked is that it stays
   // bounded, as the runaway this test was written for did not (lateral
   // strain 70, residual 2e16 Pa).
-  unit_cube_options o;
-  o.test = "in-plane-tension";
-  o.max_strain = 0.04;
-  o.steps = 4000;
-  double resid = 0;
-  const auto p = run_unit_cube(cards::dm1(), o, resid);
-  double lat = 0;
-  for (const auto& q : p) lat = std::max({lat, std::abs(q.lat[0]), std::abs(q.lat[1])});
-  INFO("DM1: residual " << resid << " Pa, largest lateral strain " << lat << ", end pressure " << p.back().pressure);
-  CHECK(resid < 2e7);
-  CHECK(lat < 0.03);
-  CHECK(p.back().stress == 0.0);
-  CHECK(std::abs(p.back().pressure) < 1e6);
+  check(cards::dm1(), "DM1", 2e7, 1e6);
 }
 
 TEST_CASE("composites: DM1 in-plane shear reaches the 55 MPa strength (Fig. 7.2)", "[composites][unit_cube]") {
@@ -358,8 +353,7 @@ TEST_CASE("composites: Anderson split is exact for a linear EOS and matches Eq. 
   const voigt::vector s = c.stress(ed, rho, e);
   const double pe = c.eos().evaluate(rho, e).p;
   const auto& C = c.stiffness();
-  const double coupling = ((C(0, 0) + C(0, 1) + C(0, 2)) * ed(0) + (C(0, 1) + C(1, 1) + C(1, 2)) * ed(1) +
-                           (C(0, 2) + C(1, 2) + C(2, 2)) * ed(2)) / 3.0;
+  const double coupling = eq_4_8_coupling(C, ed);
   CHECK(eos::pressure_of(s) == Approx(pe - coupling).epsilon(1e-12));  // Eq. 4-8
   // Shears are C44 gamma23 etc.
   CHECK(s(3) == Approx(C(3, 3) * ed(3)));
@@ -389,8 +383,7 @@ TEST_CASE("composites: the Anderson split rebuilds the accumulated strain at lar
       CHECK((got - want).norm() <= 1e-9 * want.norm());
       // and the mean is Eq. 4-8's, with the trace-free deviatoric strain
       const voigt::vector ed = eos::strain_deviator(eps);
-      const double coupling = ((C(0, 0) + C(0, 1) + C(0, 2)) * ed(0) + (C(0, 1) + C(1, 1) + C(1, 2)) * ed(1) +
-                               (C(0, 2) + C(1, 2) + C(2, 2)) * ed(2)) / 3.0;
+      const double coupling = eq_4_8_coupling(C, ed);
       CHECK(eos::pressure_of(s) == Approx(c.eos().evaluate(rho, 0.0).p - coupling).epsilon(1e-9));
     }
   };
