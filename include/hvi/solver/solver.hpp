@@ -460,6 +460,11 @@ class solver {
   /// small bodies OpenMP's fork/join costs more than the loop (and on a
   /// loaded machine spinning threads make it far worse).
   static constexpr std::size_t parallel_threshold = 2048;
+  /// The same for the per-particle state update (advance: stress and
+  /// strength updates of 0.1-1 us a particle), where a body of a few hundred
+  /// particles is worth sharing (the Lassig impactor at h = 0.15 mm has 628;
+  /// processed on one thread, its updates left the second thread idle).
+  static constexpr std::size_t parallel_threshold_update = 256;
   using bodies_type = std::tuple<body<D, Materials>...>;  ///< the bodies, one type each
 
   /// Takes ownership of the bodies; validates options; evaluates the EOS.
@@ -922,16 +927,16 @@ class solver {
       throw run_error(m.str());
     }
     for_each_body([&](auto& bd, std::size_t) {
-      bd.x_n = bd.x;
-      bd.v_n = bd.v;
-      bd.rho_n = bd.rho;
-      bd.e_n = bd.e;
+      copy_into(bd.x_n, bd.x);
+      copy_into(bd.v_n, bd.v);
+      copy_into(bd.rho_n, bd.rho);
+      copy_into(bd.e_n, bd.e);
       if constexpr (std::remove_cvref_t<decltype(bd)>::has_deviatoric) {
-        bd.S_n = bd.S;
-        bd.eps_p_n = bd.eps_p;
+        copy_into(bd.S_n, bd.S);
+        copy_into(bd.eps_p_n, bd.eps_p);
         if (lf) swap_out(bd.L, bd.L_n);
       }
-      if constexpr (std::remove_cvref_t<decltype(bd)>::is_point) bd.pt_n = bd.pt;
+      if constexpr (std::remove_cvref_t<decltype(bd)>::is_point) copy_into(bd.pt_n, bd.pt);
       if (lf) {
         // The step's one evaluation overwrites every particle's rates (and
         // v_r): the start-of-step ones move to the _n arrays instead of being copied.
@@ -996,7 +1001,8 @@ class solver {
     for_each_body([&](auto& bd, std::size_t k) {
       const auto& rho_i0 = rho_init_[k];
       const std::size_t n = bd.size();
-#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
+      std::size_t first_bad = n;  // the lowest index of a particle with a non-finite field (checked in the loop)
+#pragma omp parallel for schedule(static) reduction(min : first_bad) if (n >= parallel_threshold)
       for (std::size_t i = 0; i < n; ++i) {
         if constexpr (hoop) {
           const real r = radius(bd, i);
@@ -1048,8 +1054,9 @@ class solver {
         if constexpr (hoop) bd.vol[i] = bd.mp[i] * inv_rho;
         else bd.vol[i] = bd.m[i] * inv_rho;
         if constexpr (B::has_deviatoric) bd.Sr2[i] = bd.S[i] * (inv_rho * inv_rho);
+        if (non_finite_field(bd, i)) first_bad = std::min(first_bad, i);
       }
-      check_finite(bd);
+      if (first_bad < n) throw run_error(non_finite_message(bd, first_bad));
     });
   }
 
@@ -1160,7 +1167,7 @@ class solver {
     for_each_body([&](auto& bd, std::size_t k) {
       const std::size_t n = bd.size();
       const auto& fz = frozen_[k];
-#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold_update)
       for (std::size_t i = 0; i < n; ++i) {
         if (!fz.empty() && fz[i]) {
           bd.x[i] = bd.x_n[i];
@@ -1227,24 +1234,39 @@ class solver {
     });
   }
 
-  template <class Body>
-  void check_finite(const Body& bd) const {
-    for (std::size_t i = 0; i < bd.size(); ++i) {
-      const char* bad = nullptr;
-      if (!bd.x[i].allFinite()) bad = "position";
-      else if (!bd.v[i].allFinite()) bad = "velocity";
-      else if (!std::isfinite(bd.rho[i]) || !(bd.rho[i] > 0.0)) bad = "density";
-      else if (!std::isfinite(bd.e[i])) bad = "internal energy";
-      else if (!std::isfinite(bd.p[i])) bad = "pressure";
-      if constexpr (Body::has_deviatoric)
-        if (!bad && !bd.S[i].allFinite()) bad = "deviatoric stress";
-      if (bad) {
-        std::ostringstream s;
-        s << "non-finite or invalid " << bad << " at particle " << i << " of body '" << bd.name << "' (material "
-          << bd.mat.name << ") at step " << steps_ << ", t = " << time_ << " s";
-        throw run_error(s.str());
-      }
+  // dst = src element by element, shared among the threads for large arrays
+  // (the start-of-step copies: the point states of a 16k-particle composite
+  // target are 7 MB a step, copied on one thread before 2026-12-24).
+  template <class T>
+  static void copy_into(std::vector<T>& dst, const std::vector<T>& src) {
+    const std::size_t n = src.size();
+    if (dst.size() != n || n < parallel_threshold) {
+      dst = src;
+      return;
     }
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) dst[i] = src[i];
+  }
+
+  // The first field of particle i that is not finite (or a density that is
+  // not positive), null if none: derive() checks every particle each stage.
+  template <class Body>
+  static const char* non_finite_field(const Body& bd, std::size_t i) noexcept {
+    if (!bd.x[i].allFinite()) return "position";
+    if (!bd.v[i].allFinite()) return "velocity";
+    if (!std::isfinite(bd.rho[i]) || !(bd.rho[i] > 0.0)) return "density";
+    if (!std::isfinite(bd.e[i])) return "internal energy";
+    if (!std::isfinite(bd.p[i])) return "pressure";
+    if constexpr (Body::has_deviatoric)
+      if (!bd.S[i].allFinite()) return "deviatoric stress";
+    return nullptr;
+  }
+  template <class Body>
+  std::string non_finite_message(const Body& bd, std::size_t i) const {
+    std::ostringstream s;
+    s << "non-finite or invalid " << non_finite_field(bd, i) << " at particle " << i << " of body '" << bd.name
+      << "' (material " << bd.mat.name << ") at step " << steps_ << ", t = " << time_ << " s";
+    return s.str();
   }
 
   // Every particle of a new body: finite position and velocity, positive
