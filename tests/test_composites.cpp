@@ -555,6 +555,64 @@ TEST_CASE("composites: the solid across an open crack is not compressed (crack r
   CHECK_THROWS_WITH(cards::build(bad), Contains("crack_relief"));
 }
 
+TEST_CASE("composites: the frame follows the plies in simple shear across them", "[composites][frame]") {
+  // Step 1 with `frame_follows_plies` (card key ply_frame, 2026-12-24). Axis 1
+  // (through the thickness) along x, the plies in the y-z plane. Three motions
+  // of amount gamma = 0.05 (small enough that DM2 stays intact), in 500 steps:
+  //  - simple shear across the plies, v_x = gamma' y: the plies turn with the
+  //    material, the normal to F^-T e_x = (1, -gamma, 0)/sqrt(1 + gamma^2) and
+  //    the fibre along y to F e_y = (gamma, 1, 0)/sqrt(...), and the strain
+  //    along axis 2 integrated in the frame is the fibre's logarithmic
+  //    stretch ln sqrt(1 + gamma^2); with the spin the frame turns by gamma/2
+  //    and the strain is (1 - cos gamma)/2, half as much;
+  //  - the plies sliding over each other, v_y = gamma' x: the ply plane is
+  //    not turned (the spin turns it by -gamma/2);
+  //  - a rigid rotation: both frames turn with it, bit for bit alike.
+  const double gamma = 0.05;
+  const int n = 500;
+  const double dt = 1e-7, rate = gamma / (n * dt);
+  const auto run = [&](int ply, const mat3& L) {
+    auto spec = cards::dm2_spec();
+    cards::set(spec, "ply_frame", ply);
+    const auto m = cards::build(spec);
+    REQUIRE(m.frame_follows_plies == (ply == 1));
+    auto st = m.initial_state();
+    for (int k = 0; k < n; ++k) m.update(st, L, dt, 1e-3);
+    REQUIRE(st.failure.failed == 0u);
+    return st;
+  };
+  const double q = std::sqrt(1.0 + gamma * gamma);
+  mat3 across = mat3::Zero();
+  across(0, 1) = rate;
+  const auto pa = run(1, across), sa = run(0, across);
+  INFO("across, plies: axis 1 (" << pa.R.col(0).transpose() << "), axis 2 (" << pa.R.col(1).transpose()
+                                 << "), eps_22 " << pa.eps_d(1) << "; spin: axis 2 (" << sa.R.col(1).transpose()
+                                 << "), eps_22 " << sa.eps_d(1));
+  CHECK(pa.R(0, 0) == Approx(1.0 / q).epsilon(1e-6));
+  CHECK(pa.R(1, 0) == Approx(-gamma / q).epsilon(1e-4));
+  CHECK(pa.R(0, 1) == Approx(gamma / q).epsilon(1e-4));
+  CHECK(pa.R(1, 1) == Approx(1.0 / q).epsilon(1e-6));
+  CHECK(std::abs(pa.R(2, 2) - 1.0) < 1e-12);
+  CHECK(pa.eps_d(1) == Approx(std::log(q)).epsilon(2e-3));
+  CHECK(sa.R(0, 1) == Approx(std::sin(0.5 * gamma)).epsilon(1e-4));
+  CHECK(sa.eps_d(1) == Approx(0.5 * (1.0 - std::cos(gamma))).epsilon(2e-3));
+  mat3 sliding = mat3::Zero();
+  sliding(1, 0) = rate;
+  const auto ps = run(1, sliding), ss = run(0, sliding);
+  CHECK((ps.R - mat3::Identity()).norm() < 1e-12);
+  CHECK(ss.R(1, 0) == Approx(std::sin(0.5 * gamma)).epsilon(1e-4));
+  mat3 spin = mat3::Zero();
+  spin(0, 1) = -rate;
+  spin(1, 0) = rate;
+  const auto pr = run(1, spin), sr = run(0, spin);
+  CHECK((pr.R - sr.R).norm() < 1e-14);
+  CHECK(pr.R(1, 0) == Approx(std::sin(gamma)).epsilon(1e-6));
+  // ply_frame takes 0 or 1.
+  auto bad = cards::dm2_spec();
+  cards::set(bad, "ply_frame", 2.0);
+  CHECK_THROWS_WITH(cards::build(bad), Contains("ply_frame"));
+}
+
 TEST_CASE("composites: a failed direction under compression unloads its solid before its crack opens (no ratchet)",
           "[composites][failure]") {
   // Step 2a, unloading first (orthotropic_point.hpp, 2026-12-20). DM2 fails

@@ -9,6 +9,7 @@
 ///
 /// One step (`update_increment`, or `update` with L dt):
 ///   1. Material axes rotate with the material: with the spin increment
+///      (or, with `frame_follows_plies`, with the plies' own rotation)
 ///      Omega = W dt, R_{n+1} = Qh Qh R_n, Qh = (I - Omega/4)^-1 (I + Omega/4)
 ///      (the Hughes–Winget rotation of half the step, twice: exactly
 ///      orthogonal). The strain increment is taken
@@ -206,6 +207,40 @@ struct orthotropic_material {
   /// ahead of the sphere close under the solid's own compression and the
   /// target stiffens, as with `unload_before_opening`.
   bool relieve_open_cracks = false;
+  /// Step 1's frame rotation (hvi's option, off by default; 2026-12-24).
+  /// false: the axes rotate with the spin W, the rotation of the material's
+  /// principal strain-rate axes (the Jaumann-type update every strength
+  /// model in hvi uses, and hvi's reading of Autodyn's). true: the axes
+  /// follow the plies. A ply is a material surface, so its normal (axis 1,
+  /// through the thickness) is convected as n' = -L^T n + (n . L n) n (the
+  /// normal of F dA, Nanson), and the in-plane axes 2 and 3 turn about n
+  /// with the spin's component along n. A rigid rotation (L = W) turns the
+  /// axes as before; the two differ where the plies shear across each other:
+  /// in simple shear of amount gamma across the plies the spin turns the
+  /// axes by gamma/2, the plies by atan(gamma), and the strain along axis 2,
+  /// integrated in the frame, is the in-plane fibres' true logarithmic
+  /// stretch ln sqrt(1 + gamma^2) only when the frame follows them (the spin
+  /// gives (1 - cos gamma)/2: half of it at small gamma, and it falls again
+  /// past gamma = pi). Why it matters: once a point's through-thickness
+  /// shear has failed (DM2's 12 and 31 carry no shear), a plug sheared out
+  /// of the target along the impactor's edge stretches the fibres that cross
+  /// the shear band only through this kinematics. Test "composites: the
+  /// frame follows the plies in simple shear across them".
+  bool frame_follows_plies = false;
+
+  /// The frame's rotation increment over a step with strain increment dE
+  /// and spin increment dOmega (global) when the axes follow the plies
+  /// (`frame_follows_plies`): the antisymmetric dW with dW n = dn, the
+  /// convected normal's increment, plus the spin's rotation about n.
+  static mat3 ply_frame_spin(const mat3& R, const mat3& dE, const mat3& dOmega) noexcept {
+    const Eigen::Matrix<real, 3, 1> n = R.col(0);
+    Eigen::Matrix<real, 3, 1> dn = -((dE + dOmega).transpose() * n);
+    dn -= n.dot(dn) * n;
+    const real wn = dOmega(2, 1) * n(0) + dOmega(0, 2) * n(1) + dOmega(1, 0) * n(2);  // axial vector . n
+    mat3 N;  // [n]_x: N v = n x v
+    N << 0.0, -n(2), n(1), n(2), 0.0, -n(0), -n(1), n(0), 0.0;
+    return dn * n.transpose() - n * dn.transpose() + wn * N;
+  }
 
   /// Reference density [kg/m^3].
   real rho0() const noexcept { return coupling.rho0(); }
@@ -239,7 +274,7 @@ struct orthotropic_material {
     // |dOmega|^3/48, a quarter of that of the one-step Cayley form
     // (I - dOmega/2)^-1 (I + dOmega/2) used before 2026-12-14, and it costs one
     // 3x3 inversion instead of two (a tenth of a DM2 update, bench/README.md).
-    const mat3 Qh = strength::incremental_rotation(dOmega, 0.5);
+    const mat3 Qh = strength::incremental_rotation(frame_follows_plies ? ply_frame_spin(s.R, dE, dOmega) : dOmega, 0.5);
     const mat3 Rmid = Qh * s.R;
     const voigt::vector de = voigt::from_strain(voigt::congruence_t(Rmid, dE));  // Rmid^T dE Rmid
     const real rho_new = s.rho * std::exp(-(de(0) + de(1) + de(2)));

@@ -67,6 +67,9 @@ struct formulation {
   /// not the default: DM2 then throws the Lassig impactor back;
   /// composite_design.md, session 20).
   int crack_relief = 0;
+  /// orthotropic_material::frame_follows_plies: 1 turns the material axes
+  /// with the plies (the convected ply normal), 0 (default) with the spin.
+  int ply_frame = 0;
   /// eos::orthotropic_coupling::set_log_volumetric_rebuild: 1 rebuilds the
   /// total strain with ln(rho0/rho), the trace of the accumulated strain; 0
   /// with Eq. 4-3's rho0/rho - 1 (the default but for DM1; why:
@@ -106,6 +109,7 @@ void apply_common_form(M& m, std::string_view owner, const formulation& f) {
   m.kink_stress = kink_of(owner, f);
   m.unload_before_opening = mode_in(owner, "crack_unloading", f.crack_unloading, 1) == 1;
   m.relieve_open_cracks = mode_in(owner, "crack_relief", f.crack_relief, 1) == 1;
+  m.frame_follows_plies = mode_in(owner, "ply_frame", f.ply_frame, 1) == 1;
   m.coupling.set_log_volumetric_rebuild(mode_in(owner, "volumetric_rebuild", f.volumetric_rebuild, 1) == 1);
 }
 
@@ -303,6 +307,7 @@ inline bool set_formulation_common(formulation& f, std::string_view n, double v)
   if (n == "in_plane_kink_stress_Pa") f.in_plane_kink_stress_Pa = v;
   else if (n == "crack_unloading") f.crack_unloading = static_cast<int>(v);
   else if (n == "crack_relief") f.crack_relief = static_cast<int>(v);
+  else if (n == "ply_frame") f.ply_frame = static_cast<int>(v);
   else if (n == "volumetric_rebuild") f.volumetric_rebuild = static_cast<int>(v);
   else return false;
   return true;
@@ -327,7 +332,7 @@ inline void set(composite_spec<data::shock_chen_softening>& s, std::string_view 
       detail::set_softening(s.data.failure, name, v))
     return;
   detail::unknown_setting(s.data.name, name,
-                          "the common keys (E11_Pa ...), in_plane_kink_stress_Pa, crack_unloading, crack_relief, volumetric_rebuild, c0_mps, s1, gruneisen, a11..a66, master_stress_Pa[i], "
+                          "the common keys (E11_Pa ...), in_plane_kink_stress_Pa, crack_unloading, crack_relief, ply_frame, volumetric_rebuild, c0_mps, s1, gruneisen, a11..a66, master_stress_Pa[i], "
                           "master_plastic_strain[i], fracture_energy_*_Jm2, damage_coupling, chen_pressure_mode, "
                           "master_extension");
 }
@@ -345,7 +350,7 @@ inline void set(composite_spec<data::shock_von_mises_material_stress>& s, std::s
   else if (name == "max_residual_shear_Pa") s.data.failure.max_residual_shear = v * Pa;
   else
     detail::unknown_setting(s.data.name, name,
-                            "the common keys (E11_Pa ...), in_plane_kink_stress_Pa, crack_unloading, crack_relief, volumetric_rebuild, c0_mps, s1, gruneisen, yield_stress_Pa, "
+                            "the common keys (E11_Pa ...), in_plane_kink_stress_Pa, crack_unloading, crack_relief, ply_frame, volumetric_rebuild, c0_mps, s1, gruneisen, yield_stress_Pa, "
                             "shear_modulus_Pa, von_mises_mode, residual_shear_fraction, max_residual_shear_Pa");
 }
 
@@ -356,7 +361,7 @@ inline void set(composite_spec<data::polynomial_chen_softening>& s, std::string_
       detail::set_softening(s.data.failure, name, v))
     return;
   detail::unknown_setting(s.data.name, name,
-                          "the common keys (E11_Pa ...), in_plane_kink_stress_Pa, crack_unloading, crack_relief, volumetric_rebuild, A1_Pa, A2_Pa, A3_Pa, B0, B1, T1_Pa, T2_Pa, a11..a66, "
+                          "the common keys (E11_Pa ...), in_plane_kink_stress_Pa, crack_unloading, crack_relief, ply_frame, volumetric_rebuild, A1_Pa, A2_Pa, A3_Pa, B0, B1, T1_Pa, T2_Pa, a11..a66, "
                           "master_stress_Pa[i], master_plastic_strain[i], fracture_energy_*_Jm2, damage_coupling, "
                           "chen_pressure_mode, master_extension");
 }
