@@ -233,8 +233,8 @@ struct orthotropic_material {
   /// (`frame_follows_plies`): the antisymmetric dW with dW n = dn, the
   /// convected normal's increment, plus the spin's rotation about n.
   static mat3 ply_frame_spin(const mat3& R, const mat3& dE, const mat3& dOmega) noexcept {
-    const Eigen::Matrix<real, 3, 1> n = R.col(0);
-    Eigen::Matrix<real, 3, 1> dn = -((dE + dOmega).transpose() * n);
+    const vec<3> n = R.col(0);
+    vec<3> dn = -((dE + dOmega).transpose() * n);
     dn -= n.dot(dn) * n;
     const real wn = dOmega(2, 1) * n(0) + dOmega(0, 2) * n(1) + dOmega(1, 0) * n(2);  // axial vector . n
     mat3 N;  // [n]_x: N v = n x v
@@ -274,7 +274,8 @@ struct orthotropic_material {
     // |dOmega|^3/48, a quarter of that of the one-step Cayley form
     // (I - dOmega/2)^-1 (I + dOmega/2) used before 2026-12-14, and it costs one
     // 3x3 inversion instead of two (a tenth of a DM2 update, bench/README.md).
-    const mat3 Qh = strength::incremental_rotation(frame_follows_plies ? ply_frame_spin(s.R, dE, dOmega) : dOmega, 0.5);
+    const mat3 Qh = frame_follows_plies ? strength::incremental_rotation(ply_frame_spin(s.R, dE, dOmega), 0.5)
+                                        : strength::incremental_rotation(dOmega, 0.5);
     const mat3 Rmid = Qh * s.R;
     const voigt::vector de = voigt::from_strain(voigt::congruence_t(Rmid, dE));  // Rmid^T dE Rmid
     const real rho_new = s.rho * std::exp(-(de(0) + de(1) + de(2)));
