@@ -192,6 +192,19 @@
 // impactor whole, v_front is still 2030 m/s at radius 40 mm; see
 // tests/validation/lassig/erode_c15/README.md.)
 //
+// Energy guard (--max-energy-error F, default 1): every 100 steps the run
+// compares the solver's total energy, with what the velocity cap removed and
+// what erosion froze, against the impact energy, and stops as failed (exit
+// 2, naming the particle with the largest |e|) once they differ by more than
+// F times it. Why: a probe with infinite in-plane strengths (DM2, h = 0.10
+// mm; tests/validation/lassig/dm2_2052_s22/README.md) reached in-plane
+// stresses of 1e14 Pa and e = -9e35 J/kg while every value stayed finite; it
+// ran on at a 4e-12 s step with the energy balance off by 5.6e31. The default
+// runs conserve energy to round-off with the cap's share counted (JSON
+// energy_change_with_capped_rel, about 1e-15), and the non-conservative
+// options (energy_correction false, the area-mass form) lost or gained
+// under 10% in the runs measured, so 1 only stops a run that has broken.
+//
 // Erosion by sound speed (--erode-sound-speed C; by default C = the larger
 // of 15 km/s and 1.25x the impact's shock sound speed below; "inf" turns it
 // off; hvi::sph_options::erode_sound_speed): the particle that limits the step is
@@ -291,6 +304,8 @@ struct options {
   std::string pair_loop = "symmetric";  ///< default since 2026-12-22 (file comment)
   std::string integrator = "midpoint";  ///< hvi::sph_options::integrator
   double cfl = hvi::sph_options{}.cfl;  ///< hvi::sph_options::cfl (for time-step convergence checks)
+  /// Largest |energy change| / impact energy before the run is stopped as failed (file comment, "Energy guard").
+  double max_energy_error = 1.0;
   /// Monaghan viscosity coefficients, hvi::sph_options::alpha and beta (the v_peak study: file comment, "Peak
   /// velocity").
   double av_alpha = hvi::sph_options{}.alpha, av_beta = hvi::sph_options{}.beta;
@@ -387,6 +402,37 @@ struct measures {
   bool in_flight = false;  ///< a large impactor fragment inside the target still moves through it (file comment); not checkpointed
   int trailing = 0;        ///< large fragments inside the perforated target too slow to catch the front fragment; not checkpointed
 };
+
+/// The energy guard (file comment, "Energy guard"): throws hvi::run_error
+/// (exit 2) once |E - E0| > max_rel E0, E the solver's total energy with the
+/// velocity cap's and erosion's shares and E0 the impact energy, naming the
+/// particle with the largest |e|.
+template <class S>
+void energy_guard(const S& s, double energy0, double max_rel) {
+  const double e_now = s.sum().energy() + s.frozen_kinetic_energy() + s.frozen_internal_energy() + s.capped_kinetic_energy();
+  const double rel = (e_now - energy0) / energy0;
+  if (std::abs(rel) <= max_rel) return;  // also false for NaN: then the solver's own finite check reports it
+  double worst = -1;
+  std::size_t worst_i = 0, worst_body = 0;
+  hvi::vec<2> worst_x = hvi::vec<2>::Zero();
+  s.for_each_body([&](const auto& b, std::size_t k) {
+    for (std::size_t i = 0; i < b.size(); ++i)
+      if (std::abs(b.e[i]) > worst) {
+        worst = std::abs(b.e[i]);
+        worst_i = i;
+        worst_body = k;
+        worst_x = b.x[i];
+      }
+  });
+  char msg[512];
+  std::snprintf(msg, sizeof msg,
+                "energy balance lost at t = %.4g us, step %ld: the total energy (velocity cap and erosion counted) is %.4g J "
+                "against the impact's %.4g J, a relative change of %.3g beyond --max-energy-error %.3g; the largest |e| is "
+                "%.3g J/kg, %s particle %zu at (%.4g, %.4g) mm",
+                s.time() * 1e6, static_cast<long>(s.steps()), e_now, energy0, rel, max_rel, worst,
+                worst_body == 0 ? "impactor" : "target", worst_i, worst_x[0] * 1e3, worst_x[1] * 1e3);
+  throw hvi::run_error(msg);
+}
 
 template <class S>
 measures measure(const S& s, double T, double h, double m_imp, double v0) {
@@ -590,6 +636,7 @@ int run(const Target& target_mat, options o, const hvi::io::json_object& setting
                    lim.dt, lim.body_name.c_str(), lim.particle, lim.x[0] * 1e3, lim.x[1] * 1e3, lim.c, lim.mu, lim.rho);
     }
     ck.after_step(s.steps());
+    if (s.steps() % 100 == 0) energy_guard(s, 0.5 * m_imp * o.velocity * o.velocity, o.max_energy_error);
     if (s.time() >= next_check) {
       next_check += 1e-6;
       hist.push_back(measure(s, T, h, m_imp, o.velocity));
@@ -709,6 +756,11 @@ int main(int argc, char** argv) {
                  "CFL safety factor of the time step, 0.001-1 (hvi::sph_options::cfl; a smaller one checks that a "
                  "result is converged in dt)")
       ->capture_default_str();
+  app.add_option("--max-energy-error", o.max_energy_error,
+                 "stop the run (exit 2, naming the particle with the largest |e|) once |total energy - impact energy| "
+                 "(the velocity cap's and erosion's shares counted) exceeds this fraction of the impact energy, "
+                 "1e-12 to inf; checked every 100 steps")
+      ->capture_default_str();
   app.add_option("--av-alpha", o.av_alpha,
                  "linear Monaghan artificial-viscosity coefficient, 0-10 (hvi::sph_options::alpha; the v_peak "
                  "study)")
@@ -745,6 +797,7 @@ int main(int argc, char** argv) {
     hvi::require_in("", "max-velocity-factor", o.max_velocity_factor, 1.0, 100.0);
     hvi::require_in("", "impactor-strength-scale", o.impactor_strength_scale, 0.1, 10.0);
     hvi::require_in("", "cfl", o.cfl, 1e-3, 1.0);
+    hvi::require_in("", "max-energy-error", o.max_energy_error, 1e-12, INFINITY);
     hvi::require_in("", "av-alpha", o.av_alpha, 0.0, 10.0);
     hvi::require_in("", "av-beta", o.av_beta, 0.0, 20.0);
     hvi::require_in("", "artificial-stress", o.artificial_stress, 0.0, 1.0);

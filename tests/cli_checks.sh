@@ -98,6 +98,10 @@ assert abs(o["dt_min_s"] - 1e-9 / 0.15) < 1e-21 and o["freeze_below_dt_min"] is 
   pass=$((pass + 1)); else echo "FAIL: lassig --freeze-below-dt-min threshold: $out"; fail=$((fail + 1)); fi
 # A threshold above every step stops the run with exit 2, naming the particle.
 expect_exit 2 "particle" "$bin/lassig" --model DM2 --velocity 3100 --h 1 --radius 10 --end-time 5 --dt-min 1e-6 --quiet
+# The energy guard: the plain midpoint step (no energy correction) creates 7e-4 of the impact energy in 100
+# steps, so a 1e-6 bound stops it as failed; the default runs above pass the default bound of 1.
+expect_exit 2 "energy balance lost" "$bin/lassig" --model DM2 --velocity 3100 --h 1 --radius 10 --end-time 5 --energy-correction false --max-energy-error 1e-6 --quiet
+expect_exit 1 "parameter max-energy-error" "$bin/lassig" --max-energy-error 0
 # Erosion by sound speed: its range, a bound inside the impact's own shock states refused (DM2 at
 # 6591 m/s: the shocked target's wave speed is 10.8 km/s, so the floor is 1.25 x that), the bound and the
 # shock speeds in the JSON.
