@@ -201,9 +201,12 @@
 // stresses of 1e14 Pa and e = -9e35 J/kg while every value stayed finite; it
 // ran on at a 4e-12 s step with the energy balance off by 5.6e31. The default
 // runs conserve energy to round-off with the cap's share counted (JSON
-// energy_change_with_capped_rel, about 1e-15), and the non-conservative
-// options (energy_correction false, the area-mass form) lost or gained
-// under 10% in the runs measured, so 1 only stops a run that has broken.
+// energy_change_with_capped_rel, about 1e-15), so 1 only stops a default
+// run that has broken. The non-conservative options come closer:
+// energy_correction false gained up to +10.1% (composite_design.md, session
+// 11), and the area-mass form +78% (DM2, 2052 m/s, h = 0.25 mm,
+// dm2_2052_s22/runs/probe_h0.25_area_mass.json); a longer area-mass run may
+// need a larger --max-energy-error.
 //
 // Erosion by sound speed (--erode-sound-speed C; by default C = the larger
 // of 15 km/s and 1.25x the impact's shock sound speed below; "inf" turns it
@@ -409,7 +412,7 @@ struct measures {
 /// particle with the largest |e|.
 template <class S>
 void energy_guard(const S& s, double energy0, double max_rel) {
-  const double e_now = s.sum().energy() + s.frozen_kinetic_energy() + s.frozen_internal_energy() + s.capped_kinetic_energy();
+  const double e_now = s.scene_energy() + s.capped_kinetic_energy();
   const double rel = (e_now - energy0) / energy0;
   if (std::abs(rel) <= max_rel) return;  // also false for NaN: then the solver's own finite check reports it
   double worst = -1;
@@ -618,6 +621,10 @@ int run(const Target& target_mat, options o, const hvi::io::json_object& setting
     }
     s.save(out);
   });
+  // The initial energy is the impactor's kinetic energy (everything else
+  // starts at rest with e = 0), so a restarted run needs nothing from the
+  // checkpoint for it (the energy guard and the JSON's energy balance).
+  const double energy0 = 0.5 * m_imp * o.velocity * o.velocity;
   std::size_t n_eroded_logged = 0;  // freeze events printed so far (one stderr line each)
   while (s.time() < t_end) {
     if (ck.should_stop(s.steps())) break;
@@ -636,7 +643,7 @@ int run(const Target& target_mat, options o, const hvi::io::json_object& setting
                    lim.dt, lim.body_name.c_str(), lim.particle, lim.x[0] * 1e3, lim.x[1] * 1e3, lim.c, lim.mu, lim.rho);
     }
     ck.after_step(s.steps());
-    if (s.steps() % 100 == 0) energy_guard(s, 0.5 * m_imp * o.velocity * o.velocity, o.max_energy_error);
+    if (s.steps() % 100 == 0) energy_guard(s, energy0, o.max_energy_error);
     if (s.time() >= next_check) {
       next_check += 1e-6;
       hist.push_back(measure(s, T, h, m_imp, o.velocity));
@@ -684,11 +691,8 @@ int run(const Target& target_mat, options o, const hvi::io::json_object& setting
   j.set("px_impactor_kgms", m.px).set("perforated", m.perforated);
   j.set("rear_spall_mass_kg", m.spall).set("rear_bulge_mm", m.bulge * 1e3).set("impactor_mass_kg", m_imp).set("impactor_in_flight", m.in_flight);
   j.set("capped_kinetic_energy_J", s.capped_kinetic_energy());
-  // Energy balance as whipple_shield reports it; the initial energy is the
-  // impactor's kinetic energy (everything else starts at rest with e = 0), so
-  // a restarted run needs nothing from the checkpoint for it.
-  const double energy0 = 0.5 * m_imp * o.velocity * o.velocity;
-  const double energy_end = s.sum().energy() + s.frozen_kinetic_energy() + s.frozen_internal_energy();
+  // Energy balance as whipple_shield reports it (energy0: before the loop).
+  const double energy_end = s.scene_energy();
   j.set("energy_change_rel", (energy_end - energy0) / energy0);
   j.set("energy_change_with_capped_rel", (energy_end + s.capped_kinetic_energy() - energy0) / energy0);
   j.set("dt_min_s", o.dt_min_s).set("freeze_below_dt_min", o.freeze);

@@ -456,7 +456,7 @@ int run(const Stuffing& stuffing_mat, const whipple::options& o) {
   j.set("frozen_particles", s.frozen_count()).set("frozen_mass_kg", s.frozen_mass());
   j.set("frozen_kinetic_energy_J", s.frozen_kinetic_energy()).set("frozen_internal_energy_J", s.frozen_internal_energy());
   // Energy budget: what the particles hold now plus what frozen particles took out of the run.
-  const double energy_end = s.sum().energy() + s.frozen_kinetic_energy() + s.frozen_internal_energy();
+  const double energy_end = s.scene_energy();
   j.set("energy_change_rel", (energy_end - energy0) / energy0);
   j.set("particles", static_cast<long>(n_particles));
   j.set("particles_projectile", static_cast<long>(counts[0])).set("particles_bumper", static_cast<long>(counts[1]));

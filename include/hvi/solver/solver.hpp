@@ -640,6 +640,11 @@ class solver {
   real frozen_kinetic_energy() const noexcept { return frozen_ke_; }
   /// Internal energy (sum m e) those particles had when frozen [J].
   real frozen_internal_energy() const noexcept { return frozen_ie_; }
+  /// The scene's energy budget [J]: `sum().energy()` plus the kinetic and
+  /// internal energy the frozen particles took out of the run (not the
+  /// velocity cap's removals, `capped_kinetic_energy()`, which examples report
+  /// beside it). One pass over the particles.
+  real scene_energy() const { return sum().energy() + frozen_ke_ + frozen_ie_; }
   /// Momentum (sum m v) those particles had when frozen [kg m/s].
   vec<D> frozen_momentum() const noexcept { return frozen_p_; }
   /// Number of frozen particles.
