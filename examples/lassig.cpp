@@ -225,6 +225,14 @@
 // dm2_2052_s22/runs/probe_h0.25_area_mass.json); a longer area-mass run may
 // need a larger --max-energy-error.
 //
+// Tracing a particle (--dump-particle ROW, with --json; 2026-12-25): the
+// JSON gains "particle_state", the final state of the particle in row ROW of
+// the --csv file, its material point included (open cracks, solid density,
+// elastic strain, effective and nominal stress in the material frame, the
+// failure state). With --restart F --end-step S, S being F's own step, it is
+// the checkpoint's state, so a run made with --checkpoint-every gives a
+// particle's history (tests/validation/lassig/dm1_s27/README.md).
+//
 // Erosion by sound speed (--erode-sound-speed C; by default C = the larger
 // of 15 km/s and 1.25x the impact's shock sound speed below; "inf" turns it
 // off; hvi::sph_options::erode_sound_speed): the particle that limits the step is
@@ -280,8 +288,12 @@
 #include <cstdint>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <vector>
 
 #include "common.hpp"
 #include "hvi/boundary/fixed_velocity.hpp"
@@ -338,6 +350,9 @@ struct options {
   hvi_examples::checkpoint_options ck;
   bool json = false, quiet = false, dt_report = false;
   bool run_to_end = false;  ///< run to --end-time whatever the stationarity checks say (picture runs at the thesis' times)
+  /// With --json: the CSV row (impactor rows first, then the target's) whose material-point state the JSON adds
+  /// as `particle_state` (a tracing aid; empty: none). File comment, "Tracing a particle".
+  std::optional<long> dump_particle;
 
   /// The erosion threshold of --freeze-below-dt-min without --dt-min, for smoothing length h [mm]:
   /// 1e-9 s x h / 0.15 mm, half the first steps' time step at the thesis'
@@ -454,6 +469,61 @@ void energy_guard(const S& s, double energy0, double max_rel) {
                 s.time() * 1e6, static_cast<long>(s.steps()), e_now, energy0, rel, max_rel, worst,
                 worst_body == 0 ? "impactor" : "target", worst_i, worst_x[0] * 1e3, worst_x[1] * 1e3);
   throw hvi::run_error(msg);
+}
+
+// The material-point state of CSV row `row` (impactor rows first, then the
+// target's; `n` particles in all) as a JSON object: the tracing aid of
+// --dump-particle (file comment, "Tracing a particle"). A point model's
+// orthotropic state gives its density, solid density, energy, open cracks,
+// elastic deviatoric strain, effective and nominal stress (material frame,
+// Voigt 11, 22, 33, 23, 31, 12), effective plastic strain, material axes
+// (column-major) and its failure state's fields in the order of its
+// `fields()` (`failure_fields`; for orthotropic softening, DM1's, 45 numbers:
+// D[6], kappa[6], r[6], softening[6], initiated[3], sense[6],
+// strain_since[6], crack_strain[6], failure/orthotropic_softening.hpp); a
+// metal particle its density, energy, pressure and deviatoric stress.
+template <class S>
+hvi::io::json_object particle_state(const S& s, std::size_t row, long n) {
+  hvi::io::json_object out;
+  std::size_t first = 0;
+  bool found = false;
+  s.for_each_body([&](const auto& b, std::size_t) {
+    if (found || row >= first + b.size()) {
+      first += b.size();
+      return;
+    }
+    found = true;
+    const std::size_t i = row - first;
+    out.set("body", b.name).set("index", static_cast<long>(i));
+    out.set("x_mm", std::vector<double>{b.x[i][0] * 1e3, b.x[i][1] * 1e3});
+    out.set("v_mps", std::vector<double>{b.v[i][0], b.v[i][1]});
+    out.set("rho_kgm3", b.rho[i]).set("e_Jkg", b.e[i]).set("p_Pa", b.p[i]).set("h_mm", b.h[i] * 1e3);
+    using B = std::decay_t<decltype(b)>;
+    if constexpr (B::is_point) {
+      const auto& st = b.pt[i];
+      auto vec6 = [](const auto& v) { return std::vector<double>(v.data(), v.data() + v.size()); };
+      out.set("solid_density_kgm3", st.solid_density());
+      out.set("open", std::vector<double>(st.open.begin(), st.open.end()));
+      out.set("eps_d", vec6(st.eps_d)).set("stress_eff_Pa", vec6(st.stress_eff)).set("stress_Pa", vec6(st.stress));
+      out.set("epsbar_p", st.epsbar_p).set("axes", vec6(st.R));
+      std::vector<double> f;
+      auto put = [&](const auto& x) {
+        using X = std::decay_t<decltype(x)>;
+        if constexpr (std::is_arithmetic_v<X>) f.push_back(static_cast<double>(x));
+        else if constexpr (requires { x.data(); x.size(); }) f.insert(f.end(), x.data(), x.data() + x.size());
+      };
+      auto fs = st.failure;  // fields() visits through a non-const reference
+      fs.fields(put);
+      out.set("failure_fields", f);
+    } else if constexpr (B::has_deviatoric) {
+      const auto& S3 = b.S[i];
+      out.set("S_Pa", std::vector<double>(S3.data(), S3.data() + 9)).set("eps_p", b.eps_p[i]);
+    }
+  });
+  if (!found)
+    throw hvi::parameter_error("dump-particle", "parameter dump-particle = " + std::to_string(row) +
+                                                    ": not a particle row; valid 0.." + std::to_string(n - 1));
+  return out;
 }
 
 template <class S>
@@ -646,6 +716,13 @@ int run(const Target& target_mat, options o, const hvi::io::json_object& setting
   // starts at rest with e = 0), so a restarted run needs nothing from the
   // checkpoint for it (the energy guard and the JSON's energy balance).
   const double energy0 = 0.5 * m_imp * o.velocity * o.velocity;
+  if (o.dump_particle) {  // refuse a row outside the scene now, not after the run
+    long n_all = 0;
+    s.for_each_body([&](const auto& b, std::size_t) { n_all += static_cast<long>(b.size()); });
+    if (*o.dump_particle < 0 || *o.dump_particle >= n_all)
+      throw hvi::parameter_error("dump-particle", "parameter dump-particle = " + std::to_string(*o.dump_particle) +
+                                                      ": not a particle row; valid 0.." + std::to_string(n_all - 1));
+  }
   std::size_t n_eroded_logged = 0;  // freeze events printed so far (one stderr line each)
   while (s.time() < t_end) {
     if (ck.should_stop(s.steps())) break;
@@ -728,6 +805,7 @@ int run(const Target& target_mat, options o, const hvi::io::json_object& setting
   long n = 0;
   s.for_each_body([&](const auto& b, std::size_t) { n += static_cast<long>(b.size()); });
   j.set("particles", n).set("steps", s.steps()).set("neighbour_rebuilds", s.neighbour_rebuilds()).set("wall_s", wall);
+  if (o.dump_particle) j.set("particle_state", particle_state(s, static_cast<std::size_t>(*o.dump_particle), n));
   if (o.json) std::cout << j.str() << "\n";
   else
     std::cout << o.model << " at " << o.velocity << " m/s: perforated " << (m.perforated ? "yes" : "no") << ", v_res "
@@ -806,6 +884,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--set", o.sets, "override a target-card constant, NAME=VALUE (material_cards keys, SI), repeatable");
   app.add_option("--csv", o.csv, "write the final particle state as CSV");
+  app.add_option("--dump-particle", o.dump_particle,
+                 "with --json: add the final material-point state of this particle (its --csv row: impactor rows "
+                 "first, then the target's) as \"particle_state\"; with --restart F --end-step (F's step) it reads "
+                 "a checkpoint's state without a step");
   o.ck.add_to(app);
   app.add_flag("--json", o.json, "print one JSON object on stdout");
   app.add_flag("--quiet", o.quiet, "no progress on stderr");

@@ -80,6 +80,18 @@ assert o["dt_min_s"] == 1e-15 and o["freeze_below_dt_min"] is False and o["erode
 # radius 10 mm: no grading (the default grades from 20 mm only where the radius exceeds it)
 assert o["grade_from_mm"] == 0 and o["target_outer_spacing_mm"] == 1, o'; then
   pass=$((pass + 1)); else echo "FAIL: lassig --json output: $out"; fail=$((fail + 1)); fi
+# lassig --dump-particle ROW: the JSON gains the material-point state of that CSV row (a DM1 target point
+# here: rows after the impactor's); a row past the last particle is bad input, refused before the run.
+out=$("$bin/lassig" --model DM1 --velocity 3100 --h 1 --radius 10 --end-time 0.5 --dump-particle 100 --json --quiet 2>/dev/null)
+if [ "$(printf '%s\n' "$out" | wc -l)" -eq 1 ] && printf '%s' "$out" | /usr/bin/python3 -c '
+import json, sys
+o = json.load(sys.stdin)
+q = o["particle_state"]
+assert q["body"] == "target" and len(q["eps_d"]) == 6 and len(q["stress_Pa"]) == 6 and len(q["open"]) == 3, q
+assert len(q["axes"]) == 9 and len(q["failure_fields"]) == 45 and q["solid_density_kgm3"] > 0, q'; then
+  pass=$((pass + 1)); else echo "FAIL: lassig --dump-particle: $out"; fail=$((fail + 1)); fi
+expect_exit 1 "parameter dump-particle = 99999999: not a particle row; valid 0.." "$bin/lassig" --model DM1 --velocity 3100 --h 1 --radius 10 --end-time 0.5 --dump-particle 99999999
+expect_exit 1 "parameter dump-particle = -3: not a particle row" "$bin/lassig" --model DM1 --velocity 3100 --h 1 --radius 10 --end-time 0.5 --dump-particle -3
 # The default radius (40 mm) is graded from 20 mm, coarser outside; --grade-from 0 is the uniform lattice.
 out=$("$bin/lassig" --model DM2 --velocity 3100 --h 1 --end-time 0.5 --json --quiet 2>/dev/null)
 out0=$("$bin/lassig" --model DM2 --velocity 3100 --h 1 --end-time 0.5 --grade-from 0 --json --quiet 2>/dev/null)

@@ -867,6 +867,51 @@ TEST_CASE("composites: a return mapping that cannot converge falls back onto the
   CHECK(worst < 0.01);
 }
 
+TEST_CASE("composites: the return mapping rejects the cutting plane's spurious root", "[composites][strength]") {
+  // The trial state of the Laessig DM1 target point that ran away at 5370 m/s,
+  // h = 0.5 mm (tests/validation/lassig/dm1_s27/README.md; printed in full
+  // precision from the run): tension in every normal direction at epsbar_p = 8.63e-4. The
+  // cutting plane used to "converge" in 4 iterations to (-32, 335, 313, 0, 0,
+  // 0.9) GPa at epsbar_p = 2.28, a second root of the consistency condition
+  // on a surface grown by the master curve's linear extension. Whatever the
+  // return does, it must not end on a surface that holds the trial inside
+  // (flow stress above the trial's effective stress), nor move the stress
+  // farther than the trial's own size.
+  const auto dm1 = cards::dm1();
+  const auto& C = dm1.coupling.stiffness();
+  voigt::vector trial;
+  trial << 21681984.026802242, 110952949.94399776, 138095987.7364375, 0.0, 0.0, 77068.019090678557;
+  const double epsbar = 0.00086288808503284082;
+  const auto r = dm1.strength.update(trial, C, epsbar);
+  const double sb_trial = dm1.strength.effective_stress(trial);
+  const double k_after = dm1.strength.flow_stress(epsbar + r.depsbar_p);
+  INFO("stress " << r.stress.transpose() << " Pa, depsbar_p " << r.depsbar_p << ", converged " << r.converged
+                 << ", iterations " << r.iterations << ", trial sigma_bar " << sb_trial << " Pa, k after " << k_after);
+  CHECK(r.yielded);
+  CHECK(r.stress.allFinite());
+  CHECK(!(k_after > sb_trial && (r.stress - trial).norm() > trial.norm()));
+  CHECK(r.depsbar_p < 0.01);
+  CHECK((r.stress - trial).norm() <= trial.norm());
+  // The same holds over random trial states in the confinement mode (the
+  // default): no return ends on a surface that contains its trial state.
+  std::mt19937_64 rng(2512);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int yielded = 0, bad = 0;
+  for (int t = 0; t < 4000; ++t) {
+    voigt::vector x;
+    for (int i = 0; i < 6; ++i) x(i) = 3e8 * u(rng);
+    const double eb = 0.05 * (u(rng) + 1.0);
+    const auto q = dm1.strength.update(x, C, eb);
+    if (!q.yielded) continue;
+    ++yielded;
+    const bool grown_past = dm1.strength.flow_stress(eb + q.depsbar_p) > dm1.strength.effective_stress(x);
+    if ((grown_past && (q.stress - x).norm() > x.norm()) || !q.stress.allFinite()) ++bad;
+  }
+  INFO(yielded << " yielding trial states, " << bad << " ending on a surface that holds the trial");
+  CHECK(yielded > 1000);
+  CHECK(bad == 0);
+}
+
 TEST_CASE("composites: the fallback return finds the largest deviator scale on the surface, as bisection does",
           "[composites][strength]") {
   // fallback_return scales the trial deviator by the largest a in [0, 1]

@@ -42,6 +42,29 @@
 /// converged then falls back to scaling the trial deviator onto the surface
 /// (`fallback_return`), reported as not converged.
 ///
+/// The spurious root (2026-12-25). The consistency condition along the
+/// cutting plane's path, F(d lambda) = sigma_bar(trial - d lambda C n) -
+/// k(epsbar + d epsbar), has a second root far beyond the physical one when
+/// the master curve's linear extension (below) makes k grow as fast as the
+/// stress can: there the stress has passed through the surface, left it on
+/// the other side and met it again, on a surface grown by the plastic strain.
+/// The cutting plane can land on it when the flow barely reduces F (a trial
+/// state in tension in every normal direction, which Chen's criterion sees
+/// whole under `confinement` and a deviatoric flow cannot relieve), so that
+/// its first step d lambda = F / (g . C n + ...) is huge. Found in the Laessig
+/// DM1 run at 5370 m/s, h = 0.5 mm (tests/validation/lassig/dm1_s27/
+/// README.md): a target point 27 mm from the axis, trial (22, 111, 138, 0, 0,
+/// 0.08) MPa at epsbar_p = 8.6e-4, "converged" in 4 iterations to (-32, 335,
+/// 313, 0, 0, 0.9) GPa at epsbar_p = 2.28, its elastic strain (-13, 6.7, 6.4);
+/// the point then did -5.6 kJ of work on its neighbours (twice the impact's
+/// kinetic energy left in the whole scene at that time) and flung them to
+/// 4.8 km/s. The physical root lies on a surface that does not contain the
+/// trial state (with positive hardening, sigma_bar falls from the trial's to
+/// k along the path), so a converged return whose flow stress exceeds the
+/// trial's effective stress is that second root: it is rejected, as not
+/// converged, and the fallback below returns the deviator instead. Test:
+/// "composites: the return mapping rejects the cutting plane's spurious root".
+///
 /// Master curve (Chen). Piecewise linear through the card's points; below the
 /// first plastic strain the flow stress is the first stress; beyond the last
 /// point it continues with the slope of the last segment (see
@@ -237,7 +260,11 @@ class quadratic_yield {
       r.plastic_work += sb * de;
       r.iterations = it + 1;
     }
-    if (!r.converged) fallback_return(trial, C, epsbar, curve, r);
+    // A root past the physical one (file comment, "The spurious root"): the
+    // surface it ends on would hold the trial state inside it.
+    if (r.converged && k > r.sigma_bar_trial && (r.stress - trial).squaredNorm() > trial.squaredNorm())
+      r.converged = false;
+    if (!r.converged) fallback_return(trial, C, epsbar, curve, r);  // it sets stress, deps_p, depsbar_p, work
     return r;
   }
 
