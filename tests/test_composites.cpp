@@ -873,10 +873,11 @@ TEST_CASE("composites: the return mapping rejects the cutting plane's spurious r
   // precision from the run): tension in every normal direction at epsbar_p = 8.63e-4. The
   // cutting plane used to "converge" in 4 iterations to (-32, 335, 313, 0, 0,
   // 0.9) GPa at epsbar_p = 2.28, a second root of the consistency condition
-  // on a surface grown by the master curve's linear extension. Whatever the
-  // return does, it must not end on a surface that holds the trial inside
-  // (flow stress above the trial's effective stress), nor move the stress
-  // farther than the trial's own size.
+  // on a surface grown by the master curve's linear extension. The return
+  // must not end there: on a surface that holds the trial inside (flow stress
+  // above the trial's effective stress) after moving the stress farther than
+  // the origin is from the trial. Here it must also stay small in plastic
+  // strain and within the trial's own size.
   const auto dm1 = cards::dm1();
   const auto& C = dm1.coupling.stiffness();
   voigt::vector trial;
@@ -892,8 +893,9 @@ TEST_CASE("composites: the return mapping rejects the cutting plane's spurious r
   CHECK(!(k_after > sb_trial && (r.stress - trial).norm() > trial.norm()));
   CHECK(r.depsbar_p < 0.01);
   CHECK((r.stress - trial).norm() <= trial.norm());
-  // The same holds over random trial states in the confinement mode (the
-  // default): no return ends on a surface that contains its trial state.
+  // Over random trial states in the confinement mode (the default): no
+  // return ends on such a root (4 of 1897 yielding states did before the
+  // fix).
   std::mt19937_64 rng(2512);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   int yielded = 0, bad = 0;

@@ -56,13 +56,20 @@
 /// README.md): a target point 27 mm from the axis, trial (22, 111, 138, 0, 0,
 /// 0.08) MPa at epsbar_p = 8.6e-4, "converged" in 4 iterations to (-32, 335,
 /// 313, 0, 0, 0.9) GPa at epsbar_p = 2.28, its elastic strain (-13, 6.7, 6.4);
-/// the point then did -5.6 kJ of work on its neighbours (twice the impact's
-/// kinetic energy left in the whole scene at that time) and flung them to
-/// 4.8 km/s. The physical root lies on a surface that does not contain the
-/// trial state (with positive hardening, sigma_bar falls from the trial's to
-/// k along the path), so a converged return whose flow stress exceeds the
-/// trial's effective stress is that second root: it is rejected, as not
-/// converged, and the fallback below returns the deviator instead. Test:
+/// the point then did -5.6 kJ of work on its neighbours (1.3 times the
+/// impact's kinetic energy) and flung them to 4.8 km/s. The rule: a converged
+/// return is that second root, and is rejected as not converged (the
+/// fallback below then returns the deviator), when both (a) its flow stress
+/// exceeds the trial's effective stress, so that the surface it ends on holds
+/// the trial inside, and (b) it moved the stress farther from the trial than
+/// the stress-free origin is, which lies inside every surface. (a) alone also
+/// rejects legitimate returns: one cutting-plane step across a bend of the
+/// master curve overshoots inside the surface, with k 1-3% above the trial's
+/// sigma_bar and a plastic strain of 1e-5 to 1e-3 (762 times in the DM1
+/// in-plane-tension unit cube; rejecting them moved Fig. 7.1's failure strain
+/// from 0.0284 to 0.0268). (b) alone rejects returns from far-outside trials
+/// that do reduce sigma_bar. Von Mises without hardening (DM2) never meets
+/// (a). Test:
 /// "composites: the return mapping rejects the cutting plane's spurious root".
 ///
 /// Master curve (Chen). Piecewise linear through the card's points; below the
@@ -260,8 +267,9 @@ class quadratic_yield {
       r.plastic_work += sb * de;
       r.iterations = it + 1;
     }
-    // A root past the physical one (file comment, "The spurious root"): the
-    // surface it ends on would hold the trial state inside it.
+    // A root past the physical one (file comment, "The spurious root"): its
+    // surface holds the trial inside, and the stress went past the origin's
+    // distance from the trial.
     if (r.converged && k > r.sigma_bar_trial && (r.stress - trial).squaredNorm() > trial.squaredNorm())
       r.converged = false;
     if (!r.converged) fallback_return(trial, C, epsbar, curve, r);  // it sets stress, deps_p, depsbar_p, work
