@@ -472,7 +472,7 @@ void energy_guard(const S& s, double energy0, double max_rel) {
 }
 
 // The material-point state of CSV row `row` (impactor rows first, then the
-// target's; `n` particles in all) as a JSON object: the tracing aid of
+// target's; a row of the scene, checked before the run) as a JSON object: the tracing aid of
 // --dump-particle (file comment, "Tracing a particle"). A point model's
 // orthotropic state gives its density, solid density, energy, open cracks,
 // elastic deviatoric strain, effective and nominal stress (material frame,
@@ -483,17 +483,14 @@ void energy_guard(const S& s, double energy0, double max_rel) {
 // strain_since[6], crack_strain[6], failure/orthotropic_softening.hpp); a
 // metal particle its density, energy, pressure and deviatoric stress.
 template <class S>
-hvi::io::json_object particle_state(const S& s, std::size_t row, long n) {
+hvi::io::json_object particle_state(const S& s, std::size_t row) {
   hvi::io::json_object out;
   std::size_t first = 0;
-  bool found = false;
   s.for_each_body([&](const auto& b, std::size_t) {
-    if (found || row >= first + b.size()) {
-      first += b.size();
-      return;
-    }
-    found = true;
-    const std::size_t i = row - first;
+    const bool here = row >= first && row < first + b.size();
+    first += b.size();
+    if (!here) return;
+    const std::size_t i = row - (first - b.size());
     out.set("body", b.name).set("index", static_cast<long>(i));
     out.set("x_mm", std::vector<double>{b.x[i][0] * 1e3, b.x[i][1] * 1e3});
     out.set("v_mps", std::vector<double>{b.v[i][0], b.v[i][1]});
@@ -520,9 +517,6 @@ hvi::io::json_object particle_state(const S& s, std::size_t row, long n) {
       out.set("S_Pa", std::vector<double>(S3.data(), S3.data() + 9)).set("eps_p", b.eps_p[i]);
     }
   });
-  if (!found)
-    throw hvi::parameter_error("dump-particle", "parameter dump-particle = " + std::to_string(row) +
-                                                    ": not a particle row; valid 0.." + std::to_string(n - 1));
   return out;
 }
 
@@ -716,13 +710,11 @@ int run(const Target& target_mat, options o, const hvi::io::json_object& setting
   // starts at rest with e = 0), so a restarted run needs nothing from the
   // checkpoint for it (the energy guard and the JSON's energy balance).
   const double energy0 = 0.5 * m_imp * o.velocity * o.velocity;
-  if (o.dump_particle) {  // refuse a row outside the scene now, not after the run
-    long n_all = 0;
-    s.for_each_body([&](const auto& b, std::size_t) { n_all += static_cast<long>(b.size()); });
-    if (*o.dump_particle < 0 || *o.dump_particle >= n_all)
-      throw hvi::parameter_error("dump-particle", "parameter dump-particle = " + std::to_string(*o.dump_particle) +
-                                                      ": not a particle row; valid 0.." + std::to_string(n_all - 1));
-  }
+  long n_particles = 0;  // particles (constant: frozen particles stay in their bodies)
+  s.for_each_body([&](const auto& b, std::size_t) { n_particles += static_cast<long>(b.size()); });
+  if (o.dump_particle && (*o.dump_particle < 0 || *o.dump_particle >= n_particles))  // refused now, not after the run
+    throw hvi::parameter_error("dump-particle", "parameter dump-particle = " + std::to_string(*o.dump_particle) +
+                                                    ": not a particle row; valid 0.." + std::to_string(n_particles - 1));
   std::size_t n_eroded_logged = 0;  // freeze events printed so far (one stderr line each)
   while (s.time() < t_end) {
     if (ck.should_stop(s.steps())) break;
@@ -802,10 +794,8 @@ int run(const Target& target_mat, options o, const hvi::io::json_object& setting
   j.set("impact_shock_sound_speed_target_mps", cs.target).set("impact_shock_sound_speed_impactor_mps", cs.impactor);
   j.set("frozen_particles", s.frozen_count()).set("frozen_mass_kg", s.frozen_mass());
   j.set("frozen_kinetic_energy_J", s.frozen_kinetic_energy()).set("frozen_internal_energy_J", s.frozen_internal_energy());
-  long n = 0;
-  s.for_each_body([&](const auto& b, std::size_t) { n += static_cast<long>(b.size()); });
-  j.set("particles", n).set("steps", s.steps()).set("neighbour_rebuilds", s.neighbour_rebuilds()).set("wall_s", wall);
-  if (o.dump_particle) j.set("particle_state", particle_state(s, static_cast<std::size_t>(*o.dump_particle), n));
+  j.set("particles", n_particles).set("steps", s.steps()).set("neighbour_rebuilds", s.neighbour_rebuilds()).set("wall_s", wall);
+  if (o.dump_particle) j.set("particle_state", particle_state(s, static_cast<std::size_t>(*o.dump_particle)));
   if (o.json) std::cout << j.str() << "\n";
   else
     std::cout << o.model << " at " << o.velocity << " m/s: perforated " << (m.perforated ? "yes" : "no") << ", v_res "
