@@ -1,0 +1,174 @@
+#!/usr/bin/env python3
+"""Fit the Lambert-Jonas (Recht-Ipson, p = 2) ballistic curve to residual velocities and compare its extrapolation.
+
+Usage:
+  /usr/bin/python3 lambert_jonas.py [--hvi LABEL=FILE[,FILE...]] ... [--min-v0 V] [--fit-below V] [--png OUT]
+
+The curve is v_r = a * sqrt(v0^2 - v_bl^2) for v0 > v_bl, else 0 (Recht & Ipson 1963; Lambert & Jonas 1976
+with p = 2). Its two constants have a reading: a is the share of the impactor's speed left after it has shared
+its momentum with the plug it pushes out (a = m_p / (m_p + m_plug) in the plug model), v_bl the ballistic limit.
+Fitted by least squares in v_r: for each v_bl on a 1 m/s grid, a is the linear least-squares value; the pair
+with the smallest residual wins. v_bl is confined to the bracket the data give: above the highest speed that
+did not perforate and below the lowest fitted speed; a fit whose v_bl sits on the lower end says so ("at its
+bound"): without the bound it would go lower.
+
+Data sets (each point's compared measure, as the report compares: v_res below 5000 m/s, v_front above):
+  - the experiment, from ../shared/data/lassig2014_hb26_experiments.csv (or tests/validation/data/);
+  - the thesis' Autodyn DM2 (h = 0.15 mm) and DM1 (h = 0.10 mm), from thesis_autodyn_residual_velocity.csv;
+  - each --hvi LABEL=FILE,...: lassig --json outputs (or a lassig_report.py results.csv), with `perforated`.
+
+--min-v0 (default 3100): fit only speeds from here up (the experiment perforated from 3100 m/s).
+--fit-below V (default 6000): also fit each set on its points below V only and print what that curve predicts
+  at the points above: how far a point lies off the curve the lower speeds give.
+"""
+import argparse
+import csv
+import glob
+import json
+import math
+import os
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(HERE))))
+_SHARED = os.path.join(os.path.dirname(REPO), "shared", "data")
+DATA = _SHARED if os.path.isdir(_SHARED) else os.path.join(REPO, "tests", "validation", "data")
+FRONT_FROM = 5000.0  # the report's rule: v_front is compared at 5370 and 6591 m/s, v_res below
+
+
+def rows(path):
+    with open(path) as f:
+        return list(csv.DictReader(line for line in f if not line.startswith("#")))
+
+
+def experiment():
+    pts, stopped = [], []
+    for r in rows(os.path.join(DATA, "lassig2014_hb26_experiments.csv")):
+        v0, vr = float(r["v0_mps"]), float(r["v_res_mps"])
+        (pts if r["perforated"].strip() == "yes" else stopped).append((v0, vr))
+    return pts, [v for v, _ in stopped]
+
+
+def thesis(model, h):
+    pts, stopped = [], []
+    for r in rows(os.path.join(DATA, "thesis_autodyn_residual_velocity.csv")):
+        if r["model"] == model and abs(float(r["h_mm"]) - h) < 1e-9:
+            v0, vr = float(r["v0_mps"]), float(r["v_res_mps"])
+            (pts if vr > 0 else stopped).append((v0, vr))
+    return pts, [v for v, _ in stopped]
+
+
+def hvi(files):
+    pts, stopped = [], []
+    for pattern in files:
+        for path in sorted(glob.glob(pattern)) or [pattern]:
+            if path.endswith(".csv"):
+                recs = [{k: r[k] for k in r} for r in rows(path)]
+            else:
+                j = json.load(open(path))
+                recs = [j.get("result", j)]
+            for r in recs:
+                v0 = float(r["velocity_mps"])
+                perf = str(r["perforated"]).lower() == "true"
+                key = "v_front_mps" if v0 > FRONT_FROM else "v_res_mps"
+                vr = float(r[key] or 0.0)
+                (pts if perf else stopped).append((v0, vr))
+    return sorted(pts), stopped
+
+
+def fit(pts, lo):
+    """Least-squares (a, v_bl, rms) with v_bl in [lo, min v0)."""
+    hi = min(v for v, _ in pts)
+    best = None
+    vbl = lo
+    while vbl < hi:
+        f = [math.sqrt(v * v - vbl * vbl) for v, _ in pts]
+        a = sum(fi * r for fi, (_, r) in zip(f, pts)) / sum(fi * fi for fi in f)
+        rms = math.sqrt(sum((a * fi - r) ** 2 for fi, (_, r) in zip(f, pts)) / len(pts))
+        if best is None or rms < best[2]:
+            best = (a, vbl, rms)
+        vbl += 1.0
+    return best
+
+
+def curve(a, vbl, v):
+    return a * math.sqrt(v * v - vbl * vbl) if v > vbl else 0.0
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--hvi", action="append", default=[], metavar="LABEL=FILE[,FILE...]")
+    ap.add_argument("--min-v0", type=float, default=3100.0)
+    ap.add_argument("--fit-below", type=float, default=6000.0)
+    ap.add_argument("--png")
+    a = ap.parse_args()
+    sets = [("experiment", *experiment()), ("thesis Autodyn DM2 h0.15", *thesis("DM2", 0.15)),
+            ("thesis Autodyn DM1 h0.10", *thesis("DM1", 0.10))]
+    for spec in a.hvi:
+        if "=" not in spec:
+            sys.exit(f"lambert_jonas.py: --hvi {spec!r}: expected LABEL=FILE[,FILE...]")
+        label, files = spec.split("=", 1)
+        sets.append((label, *hvi(files.split(","))))
+    print(f"Recht-Ipson / Lambert-Jonas p = 2 fits, speeds >= {a.min_v0:g} m/s "
+          f"(v_res below {FRONT_FROM:g} m/s, v_front above)\n")
+    print("| data | points | a | v_bl [m/s] | rms [m/s] | fitted below "
+          f"{a.fit_below:g} m/s: a, v_bl | that curve at the points above: predicted / measured |")
+    print("|---|---:|---:|---:|---:|---|---|")
+    fits, tails = [], []
+    for label, pts, stopped in sets:
+        tails += [(label, v, r, True) for v, r in pts if v < a.min_v0]
+        tails += [(label, v, 0.0, False) for v in stopped if v < a.min_v0]
+        pts = [p for p in pts if p[0] >= a.min_v0]
+        lo = max([v for v in stopped if v < min(v for v, _ in pts)], default=0.0)
+        aa, vbl, rms = fit(pts, lo)
+        low = [p for p in pts if p[0] < a.fit_below]
+        high = [p for p in pts if p[0] >= a.fit_below]
+        extra = "—"
+        pred = "—"
+        low_fit = None
+        if len(low) >= 2 and high:
+            la, lv, _ = fit(low, lo)
+            low_fit = (la, lv)
+            extra = f"{la:.3f}, {lv:.0f}" + (" (v_bl at its bound)" if lv == lo else "")
+            pred = "; ".join(f"{v:.0f}: {curve(la, lv, v):.0f} / {r:.0f} ({(r / curve(la, lv, v) - 1) * 100:+.1f}%)"
+                             for v, r in high)
+        bound = " (at its bound)" if vbl == lo else ""
+        print(f"| {label} | {len(pts)} | {aa:.3f} | {vbl:.0f}{bound} | {rms:.0f} | {extra} | {pred} |")
+        fits.append((label, pts, aa, vbl, low_fit))
+    if tails:
+        print(f"\nBelow {a.min_v0:g} m/s (not fitted) against each set's full curve:\n")
+        print("| data | v0 [m/s] | perforated | measured [m/s] | the curve [m/s] |")
+        print("|---|---:|---|---:|---:|")
+        by = {f[0]: f for f in fits}
+        for label, v, r, perf in sorted(tails, key=lambda t: (t[0], t[1])):
+            _, _, aa, vbl, _ = by[label]
+            print(f"| {label} | {v:.0f} | {'yes' if perf else 'no'} | {r:.0f} | {curve(aa, vbl, v):.0f} |")
+    if a.png:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(7, 4.5))
+        for i, (label, pts, aa, vbl, low_fit) in enumerate(fits):
+            c = f"C{i}"
+            ax.plot([v for v, _ in pts], [r for _, r in pts], "o", color=c, label=label)
+            tail = [(v, r) for lab, v, r, _ in tails if lab == label]
+            if tail:
+                ax.plot([v for v, _ in tail], [r for _, r in tail], "o", mfc="none", color=c)
+            la, lv = low_fit or (aa, vbl)
+            xs = [lv + k * (8200 - lv) / 200 for k in range(201)]
+            ax.plot(xs, [curve(la, lv, x) for x in xs], "--" if low_fit else "-", color=c, lw=0.8)
+        ax.set_xlabel("impact velocity v0 [m/s]")
+        ax.set_ylabel("residual velocity (v_front above 5000 m/s) [m/s]")
+        ax.set_title(f"15 mm HB26, 6 mm Al sphere: Recht-Ipson curves (p = 2) fitted {a.min_v0:g}-{a.fit_below:g} m/s",
+                     fontsize=9)
+        ax.text(0.99, 0.02, f"dashed: the fit below {a.fit_below:g} m/s, extended; open: below {a.min_v0:g} m/s, "
+                "not fitted", transform=ax.transAxes, ha="right", fontsize=7)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(a.png, dpi=120)
+        print(f"\nchart: {a.png}")
+
+
+if __name__ == "__main__":
+    main()
