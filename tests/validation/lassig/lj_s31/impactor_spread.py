@@ -10,15 +10,13 @@ hvi::measure::weighted_percentile defines it: the smallest v whose cumulative ma
 the run's v_res.
 """
 import json
+import os
 import sys
 
 import numpy as np
 
-
-def percentile(v, w, q):
-    o = np.argsort(v)
-    c = np.cumsum(w[o]) / w.sum()
-    return v[o][min(np.searchsorted(c, q), len(v) - 1)]
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "dm2_h010_s30"))
+from front_composition import percentile  # noqa: E402  (lassig's v_front percentile, session 30)
 
 
 def main():

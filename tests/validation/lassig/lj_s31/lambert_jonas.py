@@ -30,7 +30,6 @@ Data sets:
   at the points above: how far a point lies off the curve the lower speeds give.
 """
 import argparse
-import csv
 import glob
 import json
 import math
@@ -38,31 +37,23 @@ import os
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(HERE))))
-_SHARED = os.path.join(os.path.dirname(REPO), "shared", "data")
-DATA = _SHARED if os.path.isdir(_SHARED) else os.path.join(REPO, "tests", "validation", "data")
-FRONT_FROM = 5000.0  # the report's rule: v_front is compared at 5370 and 6591 m/s, v_res below
-
-
-def rows(path):
-    with open(path) as f:
-        return list(csv.DictReader(line for line in f if not line.startswith("#")))
+sys.path.insert(0, os.path.dirname(os.path.dirname(HERE)))
+import lassig_report as lr  # noqa: E402  (the data files, their readers and the compared-measure rule)
 
 
 def experiment():
     pts, stopped = [], []
-    for r in rows(os.path.join(DATA, "lassig2014_hb26_experiments.csv")):
-        v0, vr = float(r["v0_mps"]), float(r["v_res_mps"])
-        (pts if r["perforated"].strip() == "yes" else stopped).append((v0, vr))
+    for v0, (vr, perf) in sorted(lr.load_experiments(lr.EXPERIMENTS).items()):
+        (pts if perf else stopped).append((v0, vr))
     return pts, [v for v, _ in stopped]
 
 
 def thesis(model, h):
+    """The thesis' Autodyn runs of one card at one h; a zero v_res counts as not perforated."""
     pts, stopped = [], []
-    for r in rows(os.path.join(DATA, "thesis_autodyn_residual_velocity.csv")):
-        if r["model"] == model and abs(float(r["h_mm"]) - h) < 1e-9:
-            v0, vr = float(r["v0_mps"]), float(r["v_res_mps"])
-            (pts if vr > 0 else stopped).append((v0, vr))
+    by_h = lr.load_thesis(lr.THESIS).get(model, {})
+    for v0, (vr, _) in sorted(next((d for k, d in by_h.items() if abs(k - h) < 1e-9), {}).items()):
+        (pts if vr > 0 else stopped).append((v0, vr))
     return pts, [v for v, _ in stopped]
 
 
@@ -79,18 +70,18 @@ def hvi(label, files, measure):
         for path in paths:
             try:
                 if path.endswith(".csv"):
-                    recs = rows(path)
+                    recs = lr.read_commented_csv(path, f"--hvi {label}")
                 else:
                     with open(path) as f:
                         j = json.load(f)
                     recs = [j.get("result", j)]
-            except (OSError, ValueError) as e:
+            except (OSError, ValueError, lr.BadInput) as e:
                 fail(f"--hvi {label}: cannot read {path}: {e}")
             for r in recs:
                 try:
                     v0 = float(r["velocity_mps"])
                     perf = str(r["perforated"]).lower() == "true"
-                    key = "v_front_mps" if measure == "compared" and v0 > FRONT_FROM else "v_res_mps"
+                    key = lr.measure_key(v0) if measure == "compared" else "v_res_mps"
                     raw = r[key]
                 except (KeyError, TypeError, ValueError) as e:
                     fail(f"--hvi {label}: {path} is not a lassig result ({e})")
@@ -127,14 +118,18 @@ def main():
     ap.add_argument("--fit-below", type=float, default=6000.0)
     ap.add_argument("--png")
     a = ap.parse_args()
-    sets = [("experiment", *experiment()), ("thesis Autodyn DM2 h0.15", *thesis("DM2", 0.15)),
-            ("thesis Autodyn DM1 h0.10", *thesis("DM1", 0.10))]
+    try:
+        sets = [("experiment", *experiment()), ("thesis Autodyn DM2 h0.15", *thesis("DM2", 0.15)),
+                ("thesis Autodyn DM1 h0.10", *thesis("DM1", 0.10))]
+    except lr.BadInput as e:
+        fail(str(e))
     for spec in a.hvi:
         if "=" not in spec:
             sys.exit(f"lambert_jonas.py: --hvi {spec!r}: expected LABEL=FILE[,FILE...]")
         label, files = spec.split("=", 1)
         sets.append((label, *hvi(label, files.split(","), a.measure)))
-    rule = f"v_res below {FRONT_FROM:g} m/s, v_front above" if a.measure == "compared" else "v_res at every speed"
+    rule = (f"v_res below {lr.FRONT_MEASURE_FROM_MPS:g} m/s, v_front above" if a.measure == "compared"
+            else "v_res at every speed")
     fits, tails, lines = [], [], []
     for label, pts, stopped in sets:
         tails += [(label, v, r, True) for v, r in pts if v < a.min_v0]
@@ -189,7 +184,8 @@ def main():
             xs = [lv + k * (8200 - lv) / 200 for k in range(201)]
             ax.plot(xs, [curve(la, lv, x) for x in xs], "--" if low_fit else "-", color=c, lw=0.8)
         ax.set_xlabel("impact velocity v0 [m/s]")
-        ax.set_ylabel("residual velocity [m/s]" + (" (hvi: v_front above 5000 m/s)" if a.measure == "compared" else ""))
+        ax.set_ylabel("residual velocity [m/s]" + (f" (hvi: v_front above {lr.FRONT_MEASURE_FROM_MPS:g} m/s)"
+                                                  if a.measure == "compared" else ""))
         ax.set_title(f"15 mm HB26, 6 mm Al sphere: Recht-Ipson curves (p = 2) fitted {a.min_v0:g}-{a.fit_below:g} m/s",
                      fontsize=9)
         ax.text(0.99, 0.02, f"dashed: the fit below {a.fit_below:g} m/s, extended; open: below {a.min_v0:g} m/s, "
